@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(rsph VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RSPH_BUILD_TESTS "Build the doctest suite" ON)
+option(RSPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+# Every dependency is a Debian package (see tests/setup.sh); nothing is downloaded.
+find_package(TBB REQUIRED COMPONENTS tbb)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings for the project's own code only; third-party headers are included as SYSTEM.
+add_library(rsph_warnings INTERFACE)
+target_compile_options(rsph_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(engine)
+
+if(RSPH_BUILD_TESTS)
+  enable_testing()
+  find_package(doctest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(RSPH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,25 @@
+# The engine: header-only physics (core, kernels, riemann, schemes, stages, graph) plus a small
+# compiled library for I/O and case set-up, and the `rsph` command line.
+add_library(rsph_engine STATIC
+  io/params.cpp
+  io/snapshot.cpp
+  io/xdmf.cpp
+  io/run_output.cpp
+  cases/scheme_keys.cpp
+  cases/shock_tube.cpp
+  cases/shock_tube_case.cpp
+  cases/shock_tube_run.cpp
+)
+target_include_directories(rsph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(rsph_engine SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(rsph_engine
+  PUBLIC TBB::tbb Eigen3::Eigen nanoflann::nanoflann nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
+  PRIVATE yaml-cpp rsph_warnings)
+target_compile_definitions(rsph_engine PUBLIC EIGEN_NO_DEBUG)
+# No fused multiply-add contraction: the pair symmetry tests are bitwise, and results must not
+# change with -march.
+target_compile_options(rsph_engine PUBLIC -ffp-contract=off)
+
+add_executable(rsph app/main.cpp)
+target_link_libraries(rsph PRIVATE rsph_engine CLI11::CLI11 rsph_warnings)
+set_target_properties(rsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

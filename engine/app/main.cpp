@@ -1,0 +1,177 @@
+// rsph command line: `rsph run CASE.yaml`, `rsph converge CASE.yaml`.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include "cases/shock_tube_case.hpp"
+#include "cases/shock_tube_run.hpp"
+#include "io/params.hpp"
+#include "io/run_output.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rsph::io::ParamError;
+
+const rsph::io::Schema& schema_for(const std::string& name, const std::string& source) {
+    if (name == "shock_tube") return rsph::shock_tube_schema();
+    throw ParamError(source + ": key 'case': unknown case '" + name + "' (known: shock_tube)");
+}
+
+std::string keys_help() {
+    return "\n" + rsph::io::describe_schema(rsph::shock_tube_schema());
+}
+
+fs::path default_out(const fs::path& case_file) { return fs::path("out") / case_file.stem(); }
+
+int run_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out, int threads, bool quiet) {
+    const auto params = rsph::io::load_params(case_file, sets, schema_for);
+    if (out.empty()) out = default_out(case_file);
+    rsph::ShockTubeOptions opt;
+    opt.out = out;
+    opt.threads = threads;
+    opt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
+    const auto r = rsph::run_shock_tube(params, opt);
+    if (!r.failure.empty()) {
+        std::cerr << "rsph: error: " << case_file.string() << ": " << r.failure
+                  << "\nrsph: the last good snapshot is kept in " << out.string() << "\n";
+        return 3;
+    }
+    std::printf("%s: %s, %llu steps to t = %g in %.2f s; L1 rho %.6f v %.6f p %.6f e %.6f -> %s\n",
+                case_file.string().c_str(), params.string("scheme").c_str(),
+                static_cast<unsigned long long>(r.steps), r.time, r.wall_seconds, r.l1.rho, r.l1.v, r.l1.p, r.l1.e,
+                out.string().c_str());
+    return 0;
+}
+
+struct Variant {
+    std::string name;
+    std::vector<std::string> sets;
+};
+
+std::optional<Variant> variant(const std::string& name) {
+    if (name == "rsph") return Variant{name, {"scheme=rsph"}};
+    if (name == "sph") return Variant{name, {"scheme=sph"}};
+    if (name == "gsph") return Variant{name, {"scheme=gsph", "gsph.order=1", "riemann=hllc"}};
+    if (name == "gsph-roe") return Variant{name, {"scheme=gsph", "gsph.order=1", "riemann=roe"}};
+    if (name == "gsph2") return Variant{name, {"scheme=gsph", "gsph.order=2", "riemann=hllc"}};
+    return std::nullopt;
+}
+
+int converge_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out,
+                     const std::vector<std::string>& schemes, int levels, double mass0, int threads) {
+    // Validate everything before any run: the file, every variant, every level.
+    std::vector<Variant> variants;
+    for (const auto& s : schemes) {
+        auto v = variant(s);
+        if (!v) throw ParamError("--schemes: unknown scheme variant '" + s + "' (rsph, sph, gsph, gsph2, gsph-roe)");
+        variants.push_back(*v);
+    }
+    const auto base = rsph::io::load_params(case_file, sets, schema_for);
+    if (mass0 <= 0.0) mass0 = base.real("mass");
+    if (out.empty()) out = fs::path("out") / (case_file.stem().string() + "_convergence");
+
+    std::ostringstream csv, md;
+    csv.precision(10);
+    csv << "scheme,level,mass,particles,l1_rho,l1_v,l1_p,l1_e,order_rho,steps,wall_seconds\n";
+    md << "| scheme | m | N | L1(rho) | order | L1(v) | L1(p) | L1(e) |\n|---|---|---|---|---|---|---|---|\n";
+    std::vector<std::vector<rsph::io::Params>> all(variants.size());
+    for (std::size_t s = 0; s < variants.size(); ++s)
+        for (int k = 0; k < levels; ++k) {
+            auto over = sets;
+            over.insert(over.end(), variants[s].sets.begin(), variants[s].sets.end());
+            char m[64];
+            std::snprintf(m, sizeof m, "mass=%.17g", mass0 / std::pow(2.0, k));
+            over.push_back(m);
+            all[s].push_back(rsph::io::load_params(case_file, over, schema_for));
+            rsph::shock_tube_from_params(all[s].back());
+        }
+    fs::create_directories(out);
+    std::printf("%-9s %-10s %6s %12s %8s\n", "scheme", "mass", "N", "L1(rho)", "order");
+    for (std::size_t s = 0; s < variants.size(); ++s) {
+        double prev = 0.0;
+        for (int k = 0; k < levels; ++k) {
+            rsph::ShockTubeOptions opt;
+            opt.threads = threads;
+            const auto r = rsph::run_shock_tube(all[s][k], opt);
+            if (!r.failure.empty()) {
+                std::cerr << "rsph: error: " << variants[s].name << " level " << k << ": " << r.failure << "\n";
+                return 3;
+            }
+            const double order = k > 0 ? std::log2(prev / r.l1.rho) : std::nan("");
+            prev = r.l1.rho;
+            const double mass = all[s][k].real("mass");
+            std::printf("%-9s %-10.6g %6zu %12.6f %8s\n", variants[s].name.c_str(), mass, r.l1.n, r.l1.rho,
+                        k > 0 ? std::to_string(order).substr(0, 5).c_str() : "-");
+            csv << variants[s].name << ',' << k << ',' << mass << ',' << r.l1.n << ',' << r.l1.rho << ',' << r.l1.v << ','
+                << r.l1.p << ',' << r.l1.e << ',' << (k > 0 ? std::to_string(order) : "") << ',' << r.steps << ','
+                << r.wall_seconds << '\n';
+            char row[256];
+            std::snprintf(row, sizeof row, "| %s | %.6g | %zu | %.6f | %s | %.6f | %.6f | %.6f |\n", variants[s].name.c_str(),
+                          mass, r.l1.n, r.l1.rho, k > 0 ? std::to_string(order).substr(0, 4).c_str() : "-", r.l1.v,
+                          r.l1.p, r.l1.e);
+            md << row;
+        }
+    }
+    rsph::io::write_text_atomic(out / "convergence.csv", csv.str());
+    rsph::io::write_text_atomic(out / "convergence.md", md.str());
+    std::printf("wrote %s and %s\n", (out / "convergence.csv").string().c_str(), (out / "convergence.md").string().c_str());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"rsph: SPH, Godunov SPH and random-choice SPH (Cao, Patra & Pitman) for compressible gas dynamics"};
+    app.require_subcommand(1);
+    app.footer(keys_help());
+
+    fs::path case_file, out;
+    std::vector<std::string> sets;
+    int threads = 0;
+    bool quiet = false;
+
+    auto* run = app.add_subcommand("run", "run a case file");
+    run->add_option("case", case_file, "case file (YAML)")->required();
+    run->add_option("--set", sets, "override a key: --set key=value (dotted path), repeatable");
+    run->add_option("--out", out, "output folder (default out/<case name>)");
+    run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+    run->add_flag("--quiet", quiet, "no progress line");
+    run->footer(keys_help());
+
+    std::vector<std::string> schemes{"rsph", "gsph", "gsph2", "sph"};
+    int levels = 5;
+    double mass0 = 0.0;
+    auto* conv = app.add_subcommand("converge", "convergence study: halve the particle mass level by level");
+    conv->add_option("case", case_file, "case file (YAML)")->required();
+    conv->add_option("--set", sets, "override a key: --set key=value, repeatable");
+    conv->add_option("--schemes", schemes, "variants among rsph, sph, gsph, gsph2, gsph-roe")->delimiter(',');
+    conv->add_option("--levels", levels, "number of levels")->check(CLI::Range(2, 12));
+    conv->add_option("--mass", mass0, "particle mass of the first level (default: the case's mass)");
+    conv->add_option("--out", out, "output folder (default out/<case>_convergence)");
+    conv->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+    conv->footer(keys_help());
+
+    CLI11_PARSE(app, argc, argv);
+
+    const int nthreads = threads > 0 ? threads : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(nthreads));
+    try {
+        if (*run) return run_command(case_file, sets, out, nthreads, quiet);
+        return converge_command(case_file, sets, out, schemes, levels, mass0, nthreads);
+    } catch (const ParamError& e) {
+        std::cerr << "rsph: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "rsph: error: " << e.what() << "\n";
+        return 1;
+    }
+}

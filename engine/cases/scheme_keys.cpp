@@ -1,0 +1,56 @@
+#include "cases/scheme_keys.hpp"
+
+namespace rsph {
+
+using io::KeySpec;
+using io::KeyType;
+
+void add_scheme_keys(io::Schema& s) {
+    auto& k = s.keys;
+    k.push_back(io::key("scheme", KeyType::string, "rsph", "sph: standard SPH + Monaghan viscosity; gsph: Godunov SPH; rsph: random-choice SPH").one_of({"sph", "gsph", "rsph"}));
+    k.push_back(io::key("riemann", KeyType::string, "hllc", "Riemann solver of the pair problem (gsph, rsph)").one_of({"hllc", "roe", "exact"}));
+    k.push_back(io::key("integrator", KeyType::string, "auto", "auto: euler for sph, time_centred (eq. 25) for gsph and rsph").one_of({"auto", "euler", "time_centred"}));
+    k.push_back(io::key("gamma", KeyType::real, "1.4", "ratio of specific heats of the ideal gas").greater_than(1.0));
+    k.push_back(io::key("cfl", KeyType::real, "0.25", "dt = cfl * min h / vsig, vsig = c_a + c_b - 3 min(0, v_ab.x_ab/r)").greater_than(0.0).at_most(1.0));
+    k.push_back(io::key("h_factor", KeyType::real, "0.9", "h = h_factor * (m/rho)^(1/d), iterated with the density sum").greater_than(0.0));
+    k.push_back(io::key("h_tolerance", KeyType::real, "1e-10", "relative residual of the h-rho iteration").greater_than(0.0));
+    k.push_back(io::key("h_max_iterations", KeyType::integer, "60", "iterations of the h-rho Newton solve").at_least(1.0));
+    k.push_back(io::key("sph.alpha", KeyType::real, "1.0", "Monaghan viscosity alpha, eq. (17)").at_least(0.0));
+    k.push_back(io::key("sph.beta", KeyType::real, "2.0", "Monaghan viscosity beta, eq. (17)").at_least(0.0));
+    k.push_back(io::key("sph.eta", KeyType::real, "0.1", "eta of eq. (18)").greater_than(0.0));
+    k.push_back(io::key("sph.energy_form", KeyType::string, "symmetric", "symmetric: eq. (11); own_pressure: (p_a/rho_a^2 + Pi/2), keeps e > 0 at extreme pressure jumps").one_of({"symmetric", "own_pressure"}));
+    k.push_back(io::key("gsph.order", KeyType::integer, "1", "1: piecewise-constant states; 2: piecewise-linear (Inutsuka 2002)").one_of({"1", "2"}));
+    k.push_back(io::key("rsph.sequence", KeyType::string, "van_der_corput", "sample sequence for epsilon").one_of({"van_der_corput", "uniform"}));
+    k.push_back(io::key("rsph.seed", KeyType::integer, "0", "seed of the uniform sequence (offset of the van der Corput index)").at_least(0.0));
+    k.push_back(io::key("rsph.sample_range", KeyType::real, "0.6", "w: epsilon in [-w, w] (Sec. 3.2)").at_least(0.0).at_most(1.0));
+    k.push_back(io::key("output.interval", KeyType::real, "0", "time between snapshots (0: initial and final only)").at_least(0.0));
+}
+
+SchemeConfig scheme_from_params(const io::Params& p) {
+    SchemeConfig c;
+    c.kind = *parse_scheme_kind(p.string("scheme"));
+    c.solver = *riemann::parse_solver_kind(p.string("riemann"));
+    const std::string& integ = p.string("integrator");
+    c.integrator = integ == "auto" ? (c.kind == SchemeKind::sph ? Integrator::euler : Integrator::time_centred)
+                                   : *parse_integrator(integ);
+    c.gamma = p.real("gamma");
+    c.sph.alpha = p.real("sph.alpha");
+    c.sph.beta = p.real("sph.beta");
+    c.sph.eta = p.real("sph.eta");
+    c.sph.energy_form = p.string("sph.energy_form") == "symmetric" ? SphEnergyForm::symmetric : SphEnergyForm::own_pressure;
+    c.gsph.order = static_cast<int>(p.integer("gsph.order"));
+    c.rsph.sequence = *riemann::parse_sequence_kind(p.string("rsph.sequence"));
+    c.rsph.seed = static_cast<std::uint64_t>(p.integer("rsph.seed"));
+    c.rsph.sample_range = p.real("rsph.sample_range");
+    return c;
+}
+
+DensityParams density_from_params(const io::Params& p) {
+    DensityParams d;
+    d.h_factor = p.real("h_factor");
+    d.tolerance = p.real("h_tolerance");
+    d.max_iterations = static_cast<int>(p.integer("h_max_iterations"));
+    return d;
+}
+
+}  // namespace rsph

@@ -1,0 +1,111 @@
+#include "cases/shock_tube_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "cases/scheme_keys.hpp"
+#include "cases/shock_tube_case.hpp"
+#include "driver/run_loop.hpp"
+#include "io/particle_snapshot.hpp"
+#include "io/run_output.hpp"
+
+namespace rsph {
+
+namespace {
+
+std::string exact_profile_csv(const ShockTubeSetup& s, const Particles<1>& p, double t) {
+    double lo = s.x_max, hi = s.x_min;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != ParticleKind::fluid) continue;
+        lo = std::min(lo, p.x[i][0]);
+        hi = std::max(hi, p.x[i][0]);
+    }
+    const ExactTube exact(s);
+    std::ostringstream os;
+    os.precision(12);
+    os << "x,rho,v,p,e\n";
+    const int n = 4001;
+    for (int k = 0; k < n; ++k) {
+        const double x = lo + (hi - lo) * k / (n - 1);
+        const TubeSample w = exact(x, t);
+        os << x << ',' << w.rho << ',' << w.v << ',' << w.p << ',' << w.e << '\n';
+    }
+    return os.str();
+}
+
+}  // namespace
+
+ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions& opt) {
+    ShockTubeResult res;
+    res.setup = shock_tube_from_params(params);
+    using Context = StepContext<1>;
+    Context ctx;
+    ctx.scheme = scheme_from_params(params);
+    ctx.density = density_from_params(params);
+    ctx.eos = IdealGas{ctx.scheme.gamma};
+    ctx.cfl = params.real("cfl");
+    ctx.parts = make_shock_tube(res.setup, Context::kernel::support_factor, ctx.box);
+
+    std::optional<io::RunOutput> out;
+    if (opt.out) {
+        std::filesystem::create_directories(*opt.out);
+        out.emplace(*opt.out);
+    }
+    const std::string scheme_name(to_string(ctx.scheme.kind));
+    auto on_output = [&](Context& c) {
+        if (out) out->write_snapshot(io::to_snapshot(c.parts, c.time, c.box, scheme_name));
+    };
+    RunControl ctl;
+    ctl.t_end = params.real("t_end");
+    ctl.output_interval = params.real("output.interval");
+    Progress progress(opt.progress);
+
+    res.start = conserved_totals(ctx.parts);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+        run_loop(ctx, ctl, on_output, progress);
+    } catch (const RunFailure& f) {
+        res.failure = f.what();
+    }
+    res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.steps = ctx.step;
+    res.time = ctx.time;
+    res.end = conserved_totals(ctx.parts);
+    res.timers = ctx.timers;
+    if (res.failure.empty()) res.l1 = shock_tube_l1(res.setup, ctx.parts, ctx.time);
+    res.final_state = std::move(ctx.parts);
+
+    if (out) {
+        if (res.failure.empty())
+            io::write_text_atomic(*opt.out / "exact.csv", exact_profile_csv(res.setup, res.final_state, res.time));
+        io::write_json_atomic(*opt.out / "summary.json", shock_tube_summary(params, res, opt));
+    }
+    return res;
+}
+
+nlohmann::json shock_tube_summary(const io::Params& params, const ShockTubeResult& r, const ShockTubeOptions& opt) {
+    nlohmann::json j;
+    j["case"] = "shock_tube";
+    j["source"] = params.source;
+    j["status"] = r.failure.empty() ? "ok" : "failed";
+    if (!r.failure.empty()) j["failure"] = r.failure;
+    j["parameters"] = params.to_json(shock_tube_schema());
+    j["steps"] = r.steps;
+    j["time"] = r.time;
+    j["wall_seconds"] = r.wall_seconds;
+    j["threads"] = opt.threads;
+    std::size_t fluid = 0;
+    for (auto k : r.final_state.kind) fluid += k == ParticleKind::fluid;
+    j["particles"] = {{"fluid", fluid}, {"boundary", r.final_state.size() - fluid}};
+    j["conserved"] = {{"start", r.start.to_json()}, {"end", r.end.to_json()}};
+    if (r.failure.empty())
+        j["l1"] = {{"rho", r.l1.rho}, {"v", r.l1.v}, {"p", r.l1.p}, {"e", r.l1.e}, {"particles", r.l1.n}};
+    nlohmann::json stages;
+    for (int s = 0; s < static_cast<int>(Stage::count); ++s)
+        stages[stage_name(static_cast<Stage>(s))] = r.timers.seconds[s];
+    j["stage_seconds"] = stages;
+    return j;
+}
+
+}  // namespace rsph

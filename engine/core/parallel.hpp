@@ -1,0 +1,57 @@
+#pragma once
+// The stages' view of parallelism: loops over independent items and exact reductions. Only this
+// file and graph/ include oneTBB. Every loop writes per-item results, and the only reductions
+// are min/max (exact in floating point), so results do not depend on the thread count.
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+namespace rsph {
+
+inline constexpr std::size_t parallel_grain = 256;
+
+template <class F>
+void parallel_for(std::size_t n, F&& f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, parallel_grain),
+                      [&f](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+                      });
+}
+
+// Loop over chunks, for bodies that keep per-chunk scratch space.
+template <class F>
+void parallel_for_chunks(std::size_t n, F&& f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, parallel_grain),
+                      [&f](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+}
+
+template <class F>
+double parallel_min(std::size_t n, F&& f) {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, parallel_grain),
+        std::numeric_limits<double>::infinity(),
+        [&f](const tbb::blocked_range<std::size_t>& r, double m) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) m = std::min(m, f(i));
+            return m;
+        },
+        [](double a, double b) { return std::min(a, b); });
+}
+
+// Any item for which pred(i) holds: the lowest such index, or n if none (deterministic).
+template <class F>
+std::size_t parallel_find_first(std::size_t n, F&& pred) {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, parallel_grain), n,
+        [&pred](const tbb::blocked_range<std::size_t>& r, std::size_t best) {
+            for (std::size_t i = r.begin(); i != r.end() && i < best; ++i)
+                if (pred(i)) return std::min(best, i);
+            return best;
+        },
+        [](std::size_t a, std::size_t b) { return std::min(a, b); });
+}
+
+}  // namespace rsph

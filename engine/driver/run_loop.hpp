@@ -1,0 +1,84 @@
+#pragma once
+// The time loop: steps the task graph to t_end, landing exactly on each output time, stops at the
+// first unphysical state, and reports progress.
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/parallel.hpp"
+#include "graph/step_graph.hpp"
+#include "io/progress.hpp"
+
+namespace rsph {
+
+class RunFailure : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct RunControl {
+    double t_end = 0.0;
+    double output_interval = 0.0;  // 0: initial and final state only
+};
+
+// The first fluid particle whose state is non-finite or non-physical, or size() if none.
+template <int D>
+std::size_t first_bad_particle(const Particles<D>& p, bool check_density) {
+    return parallel_find_first(p.size(), [&](std::size_t i) {
+        if (p.kind[i] != ParticleKind::fluid) return false;
+        if (!p.x[i].allFinite() || !p.v[i].allFinite() || !std::isfinite(p.e[i]) || !(p.e[i] > 0.0)) return true;
+        return check_density && (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0) || !std::isfinite(p.h[i]));
+    });
+}
+
+template <int D>
+std::string describe_bad_particle(const Particles<D>& p, std::size_t i, std::uint64_t step, double time) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "state turned non-physical at step " << step << " (t = " << time << "): particle id " << p.id[i]
+       << " has x = " << p.x[i].transpose() << ", v = " << p.v[i].transpose() << ", e = " << p.e[i]
+       << ", rho = " << p.rho[i] << ", h = " << p.h[i];
+    return os.str();
+}
+
+// on_output(ctx) is called with a prepared state at t = 0, at every output time and at t_end.
+template <class Context, class OnOutput>
+void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progress& progress) {
+    StepGraph<Context> graph(ctx);
+    auto check = [&](bool density) {
+        const std::size_t bad = first_bad_particle(ctx.parts, density);
+        if (bad != ctx.parts.size()) throw RunFailure(describe_bad_particle(ctx.parts, bad, ctx.step, ctx.time));
+    };
+    if (!ctx.prepared) ctx.prepare();
+    check(true);
+    if (ctx.time == 0.0 || ctx.step == 0) on_output(ctx);
+
+    const double interval = ctl.output_interval;
+    auto next_output_after = [&](double t) {
+        if (interval <= 0.0) return ctl.t_end;
+        const double k = std::floor(t / interval + 1e-9) + 1.0;
+        return std::min(k * interval, ctl.t_end);
+    };
+    double target = next_output_after(ctx.time);
+    progress.start(ctx.time, ctl.t_end);
+    while (ctx.time < ctl.t_end) {
+        const double remaining = target - ctx.time;
+        ctx.dt_limit = remaining;
+        graph.run_step();
+        if (ctx.dt == remaining) ctx.time = target;  // land exactly on the output time
+        check(false);
+        if (!(ctx.dt > 0.0) || !std::isfinite(ctx.dt))
+            throw RunFailure("time step collapsed to " + std::to_string(ctx.dt) + " at step " + std::to_string(ctx.step));
+        if (ctx.time >= target) {
+            ctx.prepare();
+            check(true);
+            on_output(ctx);
+            target = next_output_after(ctx.time);
+        }
+        progress.update(ctx.time, ctx.step, ctx.dt, ctx.parts.size());
+    }
+    progress.finish(ctx.time, ctx.step, ctx.parts.size());
+}
+
+}  // namespace rsph

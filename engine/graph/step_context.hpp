@@ -1,0 +1,133 @@
+#pragma once
+// Everything one time step reads and writes, and the stage bodies that the task graph runs.
+// Each stage is a thin call into stages/ or neighbours/; it only reads and writes the arrays
+// named in its comment.
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "core/box.hpp"
+#include "core/eos.hpp"
+#include "core/particles.hpp"
+#include "kernels/gaussian.hpp"
+#include "neighbours/candidates.hpp"
+#include "neighbours/kdtree.hpp"
+#include "neighbours/pair_list.hpp"
+#include "riemann/sequence.hpp"
+#include "schemes/scheme_config.hpp"
+#include "stages/accumulate.hpp"
+#include "stages/density.hpp"
+#include "stages/gradients.hpp"
+#include "stages/integrate.hpp"
+#include "stages/pair_flux.hpp"
+#include "stages/timestep.hpp"
+
+namespace rsph {
+
+enum class Stage : int { neighbours, density, pairs, timestep, gradients, pair_flux, accumulate, integrate, count };
+
+inline const char* stage_name(Stage s) {
+    static const char* names[] = {"neighbours", "density", "pairs", "timestep", "gradients", "pair_flux", "accumulate", "integrate"};
+    return names[static_cast<int>(s)];
+}
+
+struct StageTimers {
+    std::array<double, static_cast<int>(Stage::count)> seconds{};
+    std::array<std::uint64_t, static_cast<int>(Stage::count)> calls{};
+};
+
+template <int D, class Kernel = GaussianKernel<D>>
+struct StepContext {
+    using kernel = Kernel;
+    static constexpr int dimension = D;
+
+    // configuration
+    Box<D> box;
+    IdealGas eos;
+    SchemeConfig scheme;
+    DensityParams density;
+    double cfl = 0.3;
+
+    // state
+    Particles<D> parts;
+    double time = 0.0;
+    std::uint64_t step = 0;  // steps taken
+    double dt = 0.0;         // step being taken / last taken
+    double dt_limit = 0.0;   // upper bound for the next dt (next output or end time)
+    bool prepared = false;   // neighbours, h, rho, p, c are consistent with the positions
+
+    // per-step work data
+    KdTree<D> tree;
+    NeighbourCandidates candidates;
+    PairList pairs;
+    PairFluxes<D> fluxes;
+    DensityDiagnostics density_diag;
+    StageTimers timers;
+
+    template <class F>
+    void timed(Stage s, F&& f) {
+        const auto t0 = std::chrono::steady_clock::now();
+        f();
+        const auto t1 = std::chrono::steady_clock::now();
+        timers.seconds[static_cast<int>(s)] += std::chrono::duration<double>(t1 - t0).count();
+        timers.calls[static_cast<int>(s)] += 1;
+    }
+
+    // reads x, h; writes tree, candidates
+    void stage_neighbours() {
+        timed(Stage::neighbours, [&] {
+            tree.build(parts.x, box);
+            query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
+        });
+    }
+    // reads x, m, e, candidates; writes h, rho, p, c
+    void stage_density() {
+        timed(Stage::density, [&] {
+            density_diag = summation_density<D, Kernel>(parts, box, tree, candidates, density, eos);
+        });
+        prepared = true;
+    }
+    // reads x, h, id, candidates; writes pairs
+    void stage_pairs() {
+        timed(Stage::pairs, [&] { build_pair_list<D, Kernel>(parts, box, candidates, pairs); });
+    }
+    // reads x, v, h, c, pairs; writes dt
+    void stage_timestep() {
+        timed(Stage::timestep, [&] { dt = std::min(cfl_time_step(parts, box, pairs, cfl), dt_limit); });
+    }
+    // reads x, v, m, rho, p, pairs; writes grad_* (GSPH order 2 only)
+    void stage_gradients() {
+        if (scheme.kind != SchemeKind::gsph || scheme.gsph.order != 2) return;
+        timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, pairs); });
+    }
+    // One epsilon per step (Sec. 3.2), a pure function of the step number so restarts repeat it.
+    double sample_epsilon() const {
+        return riemann::sample_epsilon(scheme.rsph.sequence, step + 1, scheme.rsph.seed, scheme.rsph.sample_range);
+    }
+    // reads x, v, rho, p, c, h, grad_*, pairs, dt; writes fluxes
+    void stage_pair_flux() {
+        timed(Stage::pair_flux, [&] {
+            evaluate_pair_fluxes<D, Kernel>(parts, box, pairs, scheme, dt, sample_epsilon(), fluxes);
+        });
+    }
+    // reads m, v, pairs, fluxes, dt; writes a, vhalf, dedt
+    void stage_accumulate() {
+        timed(Stage::accumulate, [&] { accumulate_rates(parts, pairs, fluxes, scheme, dt); });
+    }
+    // reads vhalf, a, dedt; writes x, v, e
+    void stage_integrate() {
+        timed(Stage::integrate, [&] { integrate(parts, box, dt); });
+        time += dt;
+        ++step;
+        prepared = false;
+    }
+
+    // Bring h, rho, p, c up to date with the positions (before output, or the first step).
+    void prepare() {
+        stage_neighbours();
+        stage_density();
+    }
+};
+
+}  // namespace rsph

@@ -1,0 +1,225 @@
+#include "io/params.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace rsph::io {
+
+namespace {
+
+std::string message(const std::string& source, const std::string& path, const std::string& what) {
+    return source + ": key '" + path + "': " + what;
+}
+
+void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, std::string>& out,
+             const std::string& source) {
+    if (node.IsMap()) {
+        for (const auto& kv : node) {
+            const std::string key = kv.first.as<std::string>();
+            flatten(kv.second, prefix.empty() ? key : prefix + "." + key, out, source);
+        }
+    } else if (node.IsScalar()) {
+        out[prefix] = node.Scalar();
+    } else if (node.IsNull()) {
+        out[prefix] = "";
+    } else {
+        throw ParamError(message(source, prefix, "expected a single value, got a list"));
+    }
+}
+
+std::optional<double> parse_real(const std::string& s) {
+    double v = 0.0;
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (!s.empty() && *b == '+') ++b;
+    auto [ptr, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc() || ptr != e || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+std::optional<long> parse_integer(const std::string& s) {
+    long v = 0;
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (!s.empty() && *b == '+') ++b;
+    auto [ptr, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc() || ptr != e) return std::nullopt;
+    return v;
+}
+
+std::optional<bool> parse_bool(const std::string& s) {
+    if (s == "true" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "no" || s == "off") return false;
+    return std::nullopt;
+}
+
+std::string type_name(KeyType t) {
+    switch (t) {
+        case KeyType::real: return "a number";
+        case KeyType::integer: return "an integer";
+        case KeyType::string: return "a string";
+        case KeyType::boolean: return "true or false";
+    }
+    return "?";
+}
+
+std::string fmt(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+}
+
+void check_bounds(const KeySpec& k, double v, const std::string& source) {
+    if (k.min && (k.min_exclusive ? !(v > *k.min) : !(v >= *k.min)))
+        throw ParamError(message(source, k.path, std::string("must be ") + (k.min_exclusive ? "> " : ">= ") +
+                                                     fmt(*k.min) + " (got " + fmt(v) + ")"));
+    if (k.max && (k.max_exclusive ? !(v < *k.max) : !(v <= *k.max)))
+        throw ParamError(message(source, k.path, std::string("must be ") + (k.max_exclusive ? "< " : "<= ") +
+                                                     fmt(*k.max) + " (got " + fmt(v) + ")"));
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+    return s;
+}
+
+}  // namespace
+
+const KeySpec* Schema::find(const std::string& path) const {
+    for (const auto& k : keys)
+        if (k.path == path) return &k;
+    return nullptr;
+}
+
+namespace {
+std::map<std::string, std::string> flatten_root(const YAML::Node& root, const std::string& source) {
+    std::map<std::string, std::string> out;
+    if (root.IsNull()) return out;
+    if (!root.IsMap()) throw ParamError(source + ": the case file must be a map of keys");
+    flatten(root, "", out, source);
+    return out;
+}
+}  // namespace
+
+std::map<std::string, std::string> read_yaml_flat(const std::filesystem::path& file) {
+    const std::string source = file.string();
+    if (!std::filesystem::is_regular_file(file)) throw ParamError(source + ": no such case file");
+    try {
+        return flatten_root(YAML::LoadFile(source), source);
+    } catch (const YAML::Exception& ex) {
+        throw ParamError(source + ": not valid YAML: " + ex.what());
+    }
+}
+
+std::map<std::string, std::string> read_yaml_text(const std::string& text, const std::string& source) {
+    try {
+        return flatten_root(YAML::Load(text), source);
+    } catch (const YAML::Exception& ex) {
+        throw ParamError(source + ": not valid YAML: " + ex.what());
+    }
+}
+
+void apply_overrides(std::map<std::string, std::string>& raw, const std::vector<std::string>& overrides,
+                     const std::string& source) {
+    for (const auto& o : overrides) {
+        const auto eq = o.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw ParamError(source + ": --set '" + o + "': expected key=value");
+        raw[o.substr(0, eq)] = o.substr(eq + 1);
+    }
+}
+
+std::string case_name(const std::map<std::string, std::string>& raw, const std::string& source) {
+    auto it = raw.find("case");
+    if (it == raw.end() || it->second.empty()) throw ParamError(message(source, "case", "missing required key"));
+    return it->second;
+}
+
+Params validate(const std::map<std::string, std::string>& raw, const Schema& schema, const std::string& source) {
+    for (const auto& [path, value] : raw)
+        if (!schema.find(path))
+            throw ParamError(message(source, path, "unknown key for case '" + schema.name +
+                                                       "' (rsph run --help lists the keys)"));
+    Params p;
+    p.source = source;
+    for (const auto& k : schema.keys) {
+        auto it = raw.find(k.path);
+        std::string value;
+        if (it != raw.end()) {
+            value = it->second;
+            p.explicit_keys[k.path] = true;
+        } else if (k.default_value) {
+            value = *k.default_value;
+        } else {
+            throw ParamError(message(source, k.path, "missing required key"));
+        }
+        switch (k.type) {
+            case KeyType::real: {
+                auto v = parse_real(value);
+                if (!v) throw ParamError(message(source, k.path, "expected " + type_name(k.type) + ", got '" + value + "'"));
+                check_bounds(k, *v, source);
+                break;
+            }
+            case KeyType::integer: {
+                auto v = parse_integer(value);
+                if (!v) throw ParamError(message(source, k.path, "expected " + type_name(k.type) + ", got '" + value + "'"));
+                check_bounds(k, static_cast<double>(*v), source);
+                break;
+            }
+            case KeyType::boolean:
+                if (!parse_bool(value))
+                    throw ParamError(message(source, k.path, "expected " + type_name(k.type) + ", got '" + value + "'"));
+                break;
+            case KeyType::string: break;
+        }
+        if (!k.choices.empty()) {
+            bool ok = false;
+            for (const auto& c : k.choices) ok = ok || c == value;
+            if (!ok)
+                throw ParamError(message(source, k.path, "unknown value '" + value + "' (choose one of: " +
+                                                             join(k.choices, ", ") + ")"));
+        }
+        p.values[k.path] = value;
+    }
+    return p;
+}
+
+double Params::real(const std::string& path) const { return *parse_real(values.at(path)); }
+long Params::integer(const std::string& path) const { return *parse_integer(values.at(path)); }
+const std::string& Params::string(const std::string& path) const { return values.at(path); }
+bool Params::boolean(const std::string& path) const { return *parse_bool(values.at(path)); }
+
+void Params::fail(const std::string& path, const std::string& what) const {
+    throw ParamError(message(source, path, what));
+}
+
+nlohmann::json Params::to_json(const Schema& schema) const {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& k : schema.keys) {
+        switch (k.type) {
+            case KeyType::real: j[k.path] = real(k.path); break;
+            case KeyType::integer: j[k.path] = integer(k.path); break;
+            case KeyType::boolean: j[k.path] = boolean(k.path); break;
+            case KeyType::string: j[k.path] = string(k.path); break;
+        }
+    }
+    return j;
+}
+
+std::string describe_schema(const Schema& schema) {
+    std::ostringstream os;
+    os << "Keys of case '" << schema.name << "' (dotted paths; nested YAML maps or --set key=value):\n";
+    for (const auto& k : schema.keys) {
+        os << "  " << k.path << " (" << type_name(k.type) << ") = "
+           << (k.default_value ? (k.default_value->empty() ? "\"\"" : *k.default_value) : "REQUIRED");
+        if (!k.choices.empty()) os << "  [" << join(k.choices, " | ") << "]";
+        os << "\n      " << k.doc << "\n";
+    }
+    return os.str();
+}
+
+}  // namespace rsph::io

@@ -1,0 +1,35 @@
+#pragma once
+// SoA particles -> SnapshotData (fluid particles only, vectors padded to 3 components).
+#include <string>
+
+#include "core/box.hpp"
+#include "core/particles.hpp"
+#include "io/snapshot.hpp"
+
+namespace rsph::io {
+
+template <int D>
+SnapshotData to_snapshot(const Particles<D>& p, double time, const Box<D>& box, const std::string& scheme) {
+    SnapshotData s;
+    s.time = time;
+    s.dimension = D;
+    s.scheme = scheme;
+    for (int k = 0; k < D; ++k) s.box_size[k] = box.hi[k] - box.lo[k];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != ParticleKind::fluid) continue;
+        for (int k = 0; k < 3; ++k) {
+            s.coordinates.push_back(k < D ? p.x[i][k] : 0.0);
+            s.velocities.push_back(k < D ? p.v[i][k] : 0.0);
+        }
+        s.masses.push_back(p.m[i]);
+        s.densities.push_back(p.rho[i]);
+        s.pressures.push_back(p.p[i]);
+        s.internal_energies.push_back(p.e[i]);
+        s.smoothing_lengths.push_back(p.h[i]);
+        s.ids.push_back(p.id[i]);
+        s.origin.push_back(p.origin[i]);
+    }
+    return s;
+}
+
+}  // namespace rsph::io

@@ -1,0 +1,53 @@
+#pragma once
+// HDF5 snapshots in the SWIFT/GADGET-2 layout (/Header, /Units, /PartType0), so that yt's
+// gadget_hdf5 frontend and ParaView (through the XDMF index, see xdmf.hpp) read our runs.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rsph::io {
+
+// Size of one internal unit in cgs, written to /Units under SWIFT's attribute names.
+struct UnitSystem {
+    double mass_cgs = 1.0;
+    double length_cgs = 1.0;
+    double time_cgs = 1.0;
+    double current_cgs = 1.0;
+    double temperature_cgs = 1.0;
+
+    // kg, m, s (the 3D jet case); current and temperature stay 1.
+    static constexpr UnitSystem si() { return {1000.0, 100.0, 1.0, 1.0, 1.0}; }
+
+    friend bool operator==(const UnitSystem&, const UnitSystem&) = default;
+};
+
+struct SnapshotData {
+    double time = 0;
+    int dimension = 1;
+    std::array<double, 3> box_size{};
+    std::string scheme;
+    UnitSystem units{};
+
+    std::vector<double> coordinates;  // N*3, row-major, unused components 0
+    std::vector<double> velocities;   // N*3
+    // N each
+    std::vector<double> masses, densities, pressures, internal_energies, smoothing_lengths;
+    std::vector<std::uint64_t> ids;     // N
+    std::vector<std::int32_t> origin;   // empty, or N (written as /PartType0/Origin when non-empty)
+
+    std::size_t size() const { return ids.size(); }
+};
+
+// Writes "<file>.tmp" in the same directory and renames it onto `file`, so the final name only
+// ever holds a complete snapshot. Throws std::runtime_error naming the file on inconsistent
+// array sizes or any HDF5/filesystem failure; the .tmp is removed on failure.
+void write_snapshot(const std::filesystem::path& file, const SnapshotData& data);
+
+// Reads a file written by write_snapshot (for tests and restarts). Throws std::runtime_error
+// naming the file if it cannot be opened or lacks a required group, attribute or dataset.
+SnapshotData read_snapshot(const std::filesystem::path& file);
+
+}  // namespace rsph::io

@@ -1,0 +1,61 @@
+#pragma once
+// Truncated Gaussian kernel, eqs. (19)-(20), support 3h. The normalisation is that of the
+// truncated kernel in d dimensions, so that its integral over the support is exactly 1
+// (eq. 19's 1/(h sqrt(pi))^d is the untruncated one; they differ by ~2e-5 in 1D).
+//
+// A kernel is a small stateless type: support(h), w(r, h), dw_dr(r, h), dw_dh(r, h).
+// Stages take the kernel as a template parameter, so a Wendland or cubic spline can replace it.
+#include <cmath>
+#include <numbers>
+
+namespace rsph {
+
+template <int D>
+struct GaussianKernel {
+    static constexpr int dimension = D;
+    static constexpr double support_factor = 3.0;  // |x - x'| <= 3h
+
+    static double support(double h) { return support_factor * h; }
+
+    // 1 / integral of exp(-q^2) over the ball |q| <= 3 in D dimensions.
+    static double norm() {
+        static const double n = [] {
+            constexpr double pi = std::numbers::pi;
+            constexpr double R = support_factor;
+            const double tail = std::exp(-R * R);
+            if constexpr (D == 1) return 1.0 / (std::sqrt(pi) * std::erf(R));
+            else if constexpr (D == 2) return 1.0 / (pi * (1.0 - tail));
+            else return 1.0 / (std::pow(pi, 1.5) * std::erf(R) - 2.0 * pi * R * tail);
+        }();
+        return n;
+    }
+
+    static double hpow(double h) {
+        if constexpr (D == 1) return h;
+        else if constexpr (D == 2) return h * h;
+        else return h * h * h;
+    }
+
+    // eq. (19)
+    static double w(double r, double h) {
+        const double q = r / h;
+        if (q > support_factor) return 0.0;
+        return norm() / hpow(h) * std::exp(-q * q);
+    }
+
+    // eq. (20): grad w = dw_dr * (x - x') / r
+    static double dw_dr(double r, double h) {
+        const double q = r / h;
+        if (q > support_factor) return 0.0;
+        return -2.0 * q / h * norm() / hpow(h) * std::exp(-q * q);
+    }
+
+    // d w / d h at fixed r, for the Newton iteration on h.
+    static double dw_dh(double r, double h) {
+        const double q = r / h;
+        if (q > support_factor) return 0.0;
+        return norm() / hpow(h) * std::exp(-q * q) * (2.0 * q * q - D) / h;
+    }
+};
+
+}  // namespace rsph

@@ -1,0 +1,98 @@
+#pragma once
+// nanoflann (1.4.x API) kd-tree over the SoA positions. The tree is rebuilt from the current
+// positions; queries are const and run concurrently from the stages. Periodic axes are handled
+// by querying the images of the search ball that cross a periodic face.
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <nanoflann.hpp>
+
+#include "core/box.hpp"
+#include "core/vec.hpp"
+
+namespace rsph {
+
+template <int D>
+struct PositionCloud {
+    const std::vector<Vec<D>>* x = nullptr;
+
+    std::size_t kdtree_get_point_count() const { return x->size(); }
+    double kdtree_get_pt(std::size_t i, std::size_t k) const { return (*x)[i][static_cast<int>(k)]; }
+    template <class BBox>
+    bool kdtree_get_bbox(BBox&) const { return false; }
+};
+
+template <int D>
+class KdTree {
+public:
+    using Index = std::uint32_t;
+    using Tree = nanoflann::KDTreeSingleIndexAdaptor<
+        nanoflann::L2_Simple_Adaptor<double, PositionCloud<D>>, PositionCloud<D>, D, Index>;
+
+    explicit KdTree(std::size_t leaf_size = 16) : leaf_size_(leaf_size) {}
+
+    // Build over `x`, which must stay alive and unchanged until the next build.
+    void build(const std::vector<Vec<D>>& x, const Box<D>& box) {
+        cloud_.x = &x;
+        box_ = box;
+        tree_ = std::make_unique<Tree>(D, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size_));
+        if (!x.empty()) tree_->buildIndex();
+    }
+
+    std::size_t size() const { return cloud_.x ? cloud_.x->size() : 0; }
+
+    // All indices j with |x_j - q| < radius (minimum image on periodic axes), sorted ascending.
+    // `scratch` is reused between calls to avoid allocation.
+    void radius_query(const Vec<D>& q, double radius, std::vector<Index>& out,
+                      std::vector<std::pair<Index, double>>& scratch) const {
+        out.clear();
+        if (size() == 0) return;
+        const double r2 = radius * radius;
+        const nanoflann::SearchParams params(32, 0.0f, false);
+        auto collect = [&](const Vec<D>& centre) {
+            scratch.clear();
+            tree_->radiusSearch(centre.data(), r2, scratch, params);
+            for (const auto& [j, d2] : scratch)
+                if (d2 < r2) out.push_back(j);
+        };
+        collect(q);
+        if (box_.any_periodic()) {
+            // Images of the query point across each periodic face the ball crosses (all 3^D - 1
+            // combinations of shifts where needed).
+            std::array<std::array<double, 3>, D> shifts{};
+            std::array<int, D> nshift{};
+            for (int k = 0; k < D; ++k) {
+                nshift[k] = 1;
+                shifts[k][0] = 0.0;
+                if (!box_.periodic[k]) continue;
+                const double L = box_.hi[k] - box_.lo[k];
+                if (q[k] - radius < box_.lo[k]) shifts[k][nshift[k]++] = L;
+                if (q[k] + radius >= box_.hi[k]) shifts[k][nshift[k]++] = -L;
+            }
+            std::array<int, D> c{};
+            while (true) {
+                int k = 0;
+                while (k < D && ++c[k] >= nshift[k]) c[k++] = 0;
+                if (k == D) break;
+                Vec<D> image = q;
+                for (int j = 0; j < D; ++j) image[j] += shifts[j][c[j]];
+                collect(image);
+            }
+            std::sort(out.begin(), out.end());
+            out.erase(std::unique(out.begin(), out.end()), out.end());
+        } else {
+            std::sort(out.begin(), out.end());
+        }
+    }
+
+private:
+    std::size_t leaf_size_;
+    PositionCloud<D> cloud_;
+    Box<D> box_;
+    std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace rsph

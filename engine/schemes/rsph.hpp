@@ -1,0 +1,22 @@
+#pragma once
+// RSPH, Section 3: the pair's (approximate) Riemann solution at time dt, sampled at
+// eps |x_a - x_b| / 2 from the pair midpoint (Sec. 3.2), i.e. at x/t = eps r / (2 dt).
+// eps is the same for every pair of a step and the sample is taken in the frame moving with the
+// midpoint, so the scheme is Galilean invariant.
+#include "riemann/primitive.hpp"
+#include "riemann/solver.hpp"
+
+namespace rsph {
+
+inline riemann::StarState rsph_sampled_state(riemann::Primitive L, riemann::Primitive R, double gamma,
+                                             riemann::SolverKind solver, double r, double dt,
+                                             double eps) {
+    const double ubar = 0.5 * (L.u + R.u);
+    L.u -= ubar;
+    R.u -= ubar;
+    const double xi = eps * r / (2.0 * dt);
+    const riemann::Primitive w = riemann::sample_solution(solver, L, R, gamma, xi);
+    return {w.p, w.u + ubar};
+}
+
+}  // namespace rsph

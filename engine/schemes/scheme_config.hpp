@@ -1,0 +1,68 @@
+#pragma once
+// The switches that select a scheme and its parameters (case keys `scheme`, `riemann`, `sph.*`,
+// `gsph.*`, `rsph.*`, `integrator`).
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "riemann/sequence.hpp"
+#include "riemann/solver.hpp"
+
+namespace rsph {
+
+enum class SchemeKind { sph, gsph, rsph };
+enum class Integrator { euler, time_centred };
+
+inline std::optional<SchemeKind> parse_scheme_kind(std::string_view s) {
+    if (s == "sph") return SchemeKind::sph;
+    if (s == "gsph") return SchemeKind::gsph;
+    if (s == "rsph") return SchemeKind::rsph;
+    return std::nullopt;
+}
+inline std::string_view to_string(SchemeKind k) {
+    switch (k) {
+        case SchemeKind::sph: return "sph";
+        case SchemeKind::gsph: return "gsph";
+        case SchemeKind::rsph: return "rsph";
+    }
+    return "?";
+}
+inline std::optional<Integrator> parse_integrator(std::string_view s) {
+    if (s == "euler") return Integrator::euler;
+    if (s == "time_centred") return Integrator::time_centred;
+    return std::nullopt;
+}
+inline std::string_view to_string(Integrator k) {
+    return k == Integrator::euler ? "euler" : "time_centred";
+}
+
+enum class SphEnergyForm { symmetric, own_pressure };
+
+struct SphParams {
+    double alpha = 1.0;  // eq. (17)
+    double beta = 2.0;
+    double eta = 0.1;    // eq. (18)
+    SphEnergyForm energy_form = SphEnergyForm::symmetric;  // eq. (11); see schemes/sph.hpp
+};
+
+struct GsphParams {
+    int order = 1;  // 1: piecewise constant states, 2: piecewise linear (Inutsuka 2002)
+};
+
+struct RsphParams {
+    riemann::SequenceKind sequence = riemann::SequenceKind::van_der_corput;
+    std::uint64_t seed = 0;
+    double sample_range = 0.6;  // w: epsilon in [-w, w]
+};
+
+struct SchemeConfig {
+    SchemeKind kind = SchemeKind::rsph;
+    riemann::SolverKind solver = riemann::SolverKind::hllc;
+    Integrator integrator = Integrator::time_centred;
+    double gamma = 1.4;
+    SphParams sph;
+    GsphParams gsph;
+    RsphParams rsph;
+};
+
+}  // namespace rsph

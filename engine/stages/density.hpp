@@ -1,0 +1,106 @@
+#pragma once
+// Summation density, eq. (8), with the smoothing length made consistent with it:
+//   h_a = h_factor * (m_a / rho_a)^(1/d),   rho_a = sum_b m_b W(|x_ab|, h_a)
+// solved per particle by a safeguarded Newton iteration on h. Boundary particles keep their
+// prescribed state. Afterwards p and c follow from the equation of state.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/box.hpp"
+#include "core/eos.hpp"
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "neighbours/candidates.hpp"
+#include "neighbours/kdtree.hpp"
+
+namespace rsph {
+
+struct DensityParams {
+    double h_factor = 0.9;      // h = h_factor (m/rho)^(1/d); see README "Smoothing length"
+    double tolerance = 1e-10;   // relative residual of the h-rho relation
+    int max_iterations = 60;
+    double search_margin = 1.2;  // candidate radius = margin * support(h)
+};
+
+struct DensityDiagnostics {
+    std::size_t requeried = 0;      // particles whose h outgrew their candidate radius
+    std::size_t not_converged = 0;  // particles that hit max_iterations
+    int max_iterations_used = 0;
+};
+
+template <int D>
+double h_from_density(double m, double rho, double h_factor) {
+    return h_factor * std::pow(m / rho, 1.0 / D);
+}
+
+template <int D, class Kernel>
+DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, const KdTree<D>& tree,
+                                     NeighbourCandidates& cand, const DensityParams& prm,
+                                     const IdealGas& eos) {
+    const std::size_t n = parts.size();
+    std::vector<std::uint8_t> requeried(n, 0), failed(n, 0);
+    std::vector<int> iterations(n, 0);
+    const double hf_d = std::pow(prm.h_factor, D);
+
+    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
+        std::vector<std::pair<std::uint32_t, double>> scratch;
+        std::vector<double> r;
+        for (std::size_t a = begin; a < end; ++a) {
+            if (parts.kind[a] != ParticleKind::fluid) continue;
+            auto distances = [&] {
+                r.resize(cand.list[a].size());
+                for (std::size_t k = 0; k < r.size(); ++k)
+                    r[k] = box.displacement(parts.x[a], parts.x[cand.list[a][k]]).norm();
+            };
+            distances();
+            const double ma = parts.m[a];
+            double h = parts.h[a];
+            double rho = 0.0;
+            bool converged = false;
+            int it = 0;
+            for (; it < prm.max_iterations; ++it) {
+                if (Kernel::support(h) > cand.radius[a]) {
+                    cand.radius[a] = Kernel::support(h) * prm.search_margin;
+                    tree.radius_query(parts.x[a], cand.radius[a], cand.list[a], scratch);
+                    distances();
+                    requeried[a] = 1;
+                }
+                double drho_dh = 0.0;
+                rho = 0.0;
+                for (std::size_t k = 0; k < r.size(); ++k) {
+                    const double mb = parts.m[cand.list[a][k]];
+                    rho += mb * Kernel::w(r[k], h);
+                    drho_dh += mb * Kernel::dw_dh(r[k], h);
+                }
+                const double target = ma * hf_d / std::pow(h, D);  // density the current h asks for
+                const double g = rho - target;
+                if (std::abs(g) <= prm.tolerance * rho) {
+                    converged = true;
+                    break;
+                }
+                const double dg = drho_dh + D * target / h;
+                double h_new = dg > 0.0 ? h - g / dg : h_from_density<D>(ma, rho, prm.h_factor);
+                h_new = std::clamp(h_new, 0.7 * h, 1.3 * h);  // safeguard: bounded steps
+                h = h_new;
+            }
+            iterations[a] = it;
+            failed[a] = converged ? 0 : 1;
+            parts.h[a] = h;
+            parts.rho[a] = rho;
+            parts.p[a] = eos.pressure(rho, parts.e[a]);
+            parts.c[a] = eos.sound_speed(rho, parts.p[a]);
+        }
+    });
+
+    DensityDiagnostics diag;
+    for (std::size_t a = 0; a < n; ++a) {
+        diag.requeried += requeried[a];
+        diag.not_converged += failed[a];
+        diag.max_iterations_used = std::max(diag.max_iterations_used, iterations[a]);
+    }
+    return diag;
+}
+
+}  // namespace rsph

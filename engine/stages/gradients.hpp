@@ -1,0 +1,36 @@
+#pragma once
+// SPH gradients of rho, p and v for GSPH order 2:
+//   grad f_a = sum_b (m_b / rho_b) (f_b - f_a) grad_a W(x_ab, h_a).
+// Boundary particles carry a uniform far-field state: their gradients are zero.
+#include "core/box.hpp"
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "neighbours/pair_list.hpp"
+
+namespace rsph {
+
+template <int D, class Kernel>
+void primitive_gradients(Particles<D>& parts, const Box<D>& box, const PairList& pairs) {
+    parallel_for(parts.size(), [&](std::size_t i) {
+        Vec<D> gr = Vec<D>::Zero(), gp = Vec<D>::Zero();
+        Mat<D> gv = Mat<D>::Zero();
+        if (parts.kind[i] == ParticleKind::fluid) {
+            for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+                const std::uint32_t pk = pairs.pair_of[k];
+                const std::uint32_t j = pairs.left[pk] == i ? pairs.right[pk] : pairs.left[pk];
+                const Vec<D> dx = box.displacement(parts.x[i], parts.x[j]);
+                const double r = dx.norm();
+                const Vec<D> gw = Kernel::dw_dr(r, parts.h[i]) / r * dx;
+                const double vol = parts.m[j] / parts.rho[j];
+                gr += vol * (parts.rho[j] - parts.rho[i]) * gw;
+                gp += vol * (parts.p[j] - parts.p[i]) * gw;
+                gv += vol * (parts.v[j] - parts.v[i]) * gw.transpose();
+            }
+        }
+        parts.grad_rho[i] = gr;
+        parts.grad_p[i] = gp;
+        parts.grad_v[i] = gv;
+    });
+}
+
+}  // namespace rsph

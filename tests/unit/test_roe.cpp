@@ -1,0 +1,215 @@
+// Roe-averaged linearised solver (engine/riemann/roe.hpp).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "riemann/exact.hpp"
+#include "riemann/roe.hpp"
+#include "riemann/sequence.hpp"
+
+using rsph::riemann::ExactSolution;
+using rsph::riemann::mirrored;
+using rsph::riemann::Primitive;
+using rsph::riemann::RoeSolution;
+using rsph::riemann::sound_speed;
+
+namespace {
+
+constexpr double gamma_ = 1.4;
+
+bool same(const Primitive& a, const Primitive& b) { return a.rho == b.rho && a.u == b.u && a.p == b.p; }
+
+bool finite(const Primitive& w) { return std::isfinite(w.rho) && std::isfinite(w.u) && std::isfinite(w.p); }
+
+struct Case {
+    const char* name;
+    Primitive L, R;
+};
+
+const std::vector<Case>& problems() {
+    static const std::vector<Case> cases{
+        {"Toro 1", {1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}},
+        {"Toro 2", {1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}},
+        {"Toro 3", {1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}},
+        {"Toro 4", {1.0, 0.0, 0.01}, {1.0, 0.0, 100.0}},
+        {"Toro 5", {5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}},
+        {"paper 1", {1.0, 0.0, 1.0}, {0.25, 0.0, 0.1795}},
+        {"paper 4", {1.0, 8.0, 2.4}, {0.5, -0.25, 0.4}},
+        {"vacuum", {1.0, -5.0, 0.4}, {1.0, 5.0, 0.4}},
+        {"asymmetric", {0.3, 0.7, 2.5}, {4.0, -1.3, 0.02}},
+        {"u* beyond u~+c~", {1000.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}},
+        {"density floor", {1e-3, 0.0, 1.0}, {1e3, 0.0, 1e-3}},
+    };
+    return cases;
+}
+
+Primitive random_state(std::uint64_t seed, std::uint64_t n) {
+    using rsph::riemann::uniform_from_counter;
+    const double rho = std::pow(10.0, -4.0 + 8.0 * uniform_from_counter(seed, 3 * n));
+    const double p = std::pow(10.0, -6.0 + 12.0 * uniform_from_counter(seed, 3 * n + 1));
+    const double q = uniform_from_counter(seed, 3 * n + 2);
+    const double u = (q < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -3.0 + 12.0 * std::abs(q - 0.5));
+    return {rho, u, p};
+}
+
+}  // namespace
+
+TEST_CASE("roe: Roe averages") {
+    const Primitive L{1.0, 0.2, 1.0}, R{0.25, -0.4, 0.1795};
+    const auto avg = rsph::riemann::roe_average(L, R, gamma_);
+    const double sl = 1.0, sr = 0.5;
+    CHECK(avg.rho == doctest::Approx(std::sqrt(L.rho * R.rho)).epsilon(1e-15));
+    CHECK(avg.u == doctest::Approx((sl * L.u + sr * R.u) / (sl + sr)).epsilon(1e-15));
+    // c~^2 = (gamma - 1)(H~ - u~^2/2) with the textbook enthalpy average (Toro eq. 11.60).
+    const auto H = [](const Primitive& w) { return gamma_ / (gamma_ - 1.0) * w.p / w.rho + 0.5 * w.u * w.u; };
+    const double Ht = (sl * H(L) + sr * H(R)) / (sl + sr);
+    CHECK(avg.c2 == doctest::Approx((gamma_ - 1.0) * (Ht - 0.5 * avg.u * avg.u)).epsilon(1e-14));
+    CHECK(avg.c == doctest::Approx(std::sqrt(avg.c2)).epsilon(1e-15));
+}
+
+TEST_CASE("roe: weak problems agree with the exact solver") {
+    const Primitive L{1.0, 0.01, 1.0}, R{0.99, 0.0, 0.985};
+    const RoeSolution r(L, R, gamma_);
+    const ExactSolution e(L, R, gamma_);
+    CHECK(std::abs(r.star().p - e.star().p) < 1e-3 * e.star().p);
+    CHECK(std::abs(r.star().u - e.star().u) < 1e-3);
+    CHECK(std::abs(r.rho_star_left() - e.rho_star_left()) < 1e-3);
+    CHECK(std::abs(r.rho_star_right() - e.rho_star_right()) < 1e-3);
+    const Primitive L2{1.0, 0.005, 1.0}, R2{0.995, 0.0, 0.9925};
+    const double err1 = std::abs(r.star().p - e.star().p);
+    const double err2 = std::abs(RoeSolution(L2, R2, gamma_).star().p - ExactSolution(L2, R2, gamma_).star().p);
+    CHECK(err2 < 0.3 * err1);  // second order in the jump
+}
+
+TEST_CASE("roe: pure contact and uniform state are exact (bitwise)") {
+    const Primitive L{1.0, 0.3, 0.7}, R{0.125, 0.3, 0.7};
+    const RoeSolution contact(L, R, gamma_);
+    CHECK(contact.star().p == 0.7);
+    CHECK(contact.star().u == 0.3);
+    CHECK(contact.rho_star_left() == L.rho);
+    CHECK(contact.rho_star_right() == R.rho);
+    CHECK_FALSE(contact.vacuum());
+    CHECK(same(contact.sample(0.29), L));
+    CHECK(same(contact.sample(0.31), R));
+
+    const RoeSolution uniform(L, L, gamma_);
+    CHECK(uniform.star().p == L.p);
+    CHECK(uniform.star().u == L.u);
+    CHECK(uniform.S_L() == L.u - sound_speed(L, gamma_));
+    for (double xi : {-5.0, -0.5, 0.0, 0.3, 0.5, 5.0}) CHECK(same(uniform.sample(xi), L));
+}
+
+TEST_CASE("roe: linearised star state and sampling regions") {
+    for (const auto& c : problems()) {
+        CAPTURE(c.name);
+        const RoeSolution r(c.L, c.R, gamma_);
+        const auto avg = r.average();
+        const double z = avg.rho * avg.c;
+        if (!r.vacuum()) CHECK(r.star().p == doctest::Approx(0.5 * (c.L.p + c.R.p) - 0.5 * z * (c.R.u - c.L.u)).epsilon(1e-14));
+        CHECK(r.star().u == doctest::Approx(0.5 * (c.L.u + c.R.u) - (c.R.p - c.L.p) / (2.0 * z)).epsilon(1e-14));
+        CHECK(r.S_L() == avg.u - avg.c);
+        CHECK(r.S_R() == avg.u + avg.c);
+        CHECK(r.S_M() == r.star().u);
+        CHECK(same(r.sample(r.S_L()), c.L));
+        CHECK(same(r.sample(r.S_R()), c.R));
+        CHECK(same(r.sample(-1e6), c.L));
+        CHECK(same(r.sample(1e6), c.R));
+        // Anywhere between the acoustic waves: the star p and u (even when u* lies outside them).
+        for (int k = 1; k < 10; ++k) {
+            const double xi = r.S_L() + (r.S_R() - r.S_L()) * k / 10.0;
+            const Primitive w = r.sample(xi);
+            CHECK(w.p == r.star().p);
+            CHECK(w.u == r.star().u);
+            CHECK(w.rho == (xi <= r.star().u ? r.rho_star_left() : r.rho_star_right()));
+        }
+    }
+    const RoeSolution beyond({1000.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}, gamma_);
+    CHECK(beyond.star().u > beyond.S_R());
+    CHECK(same(beyond.sample(beyond.S_R() + 1e-9), {1.0, 0.0, 0.01}));
+}
+
+TEST_CASE("roe: positivity clamps") {
+    for (const auto& c : {Case{"Toro 2", {1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}},
+                          Case{"vacuum", {1.0, -5.0, 0.4}, {1.0, 5.0, 0.4}}}) {
+        CAPTURE(c.name);
+        const RoeSolution r(c.L, c.R, gamma_);
+        CHECK(r.star().p == 0.0);  // linearised p* < 0, clamped
+        CHECK(r.vacuum());
+        CHECK(r.star().u == 0.0);
+        CHECK(r.rho_star_left() > 0.0);
+        CHECK(r.rho_star_right() > 0.0);
+        for (int k = 0; k <= 2000; ++k) {
+            const Primitive w = r.sample(-10.0 + 20.0 * k / 2000.0);
+            CHECK(finite(w));
+            CHECK(w.rho > 0.0);
+            CHECK(w.p >= 0.0);
+        }
+    }
+    // Hot light gas against cold dense gas: the linear rho*_L would be < 0; the isentrope is used.
+    const Primitive L{1e-3, 0.0, 1.0}, R{1e3, 0.0, 1e-3};
+    const RoeSolution r(L, R, gamma_);
+    REQUIRE(L.rho + (r.star().p - L.p) / r.average().c2 < 0.0);
+    CHECK(r.rho_star_left() == doctest::Approx(L.rho * std::pow(r.star().p / L.p, 1.0 / gamma_)).epsilon(1e-14));
+    CHECK(r.rho_star_left() > 0.0);
+}
+
+// Bitwise only without FP contraction (-ffp-contract=off on FMA targets; see primitive.hpp).
+TEST_CASE("roe: mirror symmetry (L, R) <-> (R', L') is bitwise") {
+    for (const auto& c : problems()) {
+        CAPTURE(c.name);
+        const RoeSolution a(c.L, c.R, gamma_);
+        const RoeSolution b(mirrored(c.R), mirrored(c.L), gamma_);
+        CHECK(a.star().p == b.star().p);
+        CHECK(a.star().u == -b.star().u);
+        CHECK(a.S_L() == -b.S_R());
+        CHECK(a.S_R() == -b.S_L());
+        CHECK(a.rho_star_left() == b.rho_star_right());
+        CHECK(a.rho_star_right() == b.rho_star_left());
+        for (int k = 0; k <= 2000; ++k) {
+            const double xi = -30.0 + 60.0 * k / 2000.0;
+            if (xi == a.S_M()) continue;  // on the contact each side returns its own star density
+            CHECK(same(a.sample(xi), mirrored(b.sample(-xi))));
+        }
+    }
+}
+
+TEST_CASE("roe: Galilean invariance") {
+    for (const auto& c : problems()) {
+        CAPTURE(c.name);
+        for (double U : {0.75, -3.0}) {
+            const RoeSolution a(c.L, c.R, gamma_);
+            const RoeSolution b({c.L.rho, c.L.u + U, c.L.p}, {c.R.rho, c.R.u + U, c.R.p}, gamma_);
+            const double vs = std::max({std::abs(a.S_L()), std::abs(a.S_R()), std::abs(a.S_M()), std::abs(U)});
+            CHECK(std::abs(b.S_L() - (a.S_L() + U)) <= 1e-14 * vs);
+            CHECK(std::abs(b.S_R() - (a.S_R() + U)) <= 1e-14 * vs);
+            CHECK(std::abs(b.star().u - (a.star().u + U)) <= 1e-14 * vs);
+            const double ps = c.L.p + c.R.p + a.average().rho * a.average().c * vs;  // pressure scale
+            CHECK(std::abs(b.star().p - a.star().p) <= 1e-14 * ps);
+        }
+    }
+}
+
+TEST_CASE("roe: robust and mirror-symmetric over random positive states") {
+    for (std::uint64_t n = 0; n < 20000; ++n) {
+        const Primitive L = random_state(3, 2 * n), R = random_state(3, 2 * n + 1);
+        const RoeSolution r(L, R, gamma_);
+        const RoeSolution m(mirrored(R), mirrored(L), gamma_);
+        CHECK(r.star().p == m.star().p);
+        CHECK(r.star().u == -m.star().u);
+        REQUIRE(std::isfinite(r.star().p));
+        REQUIRE(std::isfinite(r.star().u));
+        REQUIRE(r.star().p >= 0.0);
+        REQUIRE(r.S_L() < r.S_R());
+        REQUIRE(r.rho_star_left() > 0.0);
+        REQUIRE(r.rho_star_right() > 0.0);
+        for (double xi : {-1e4, -1.0, 0.0, 1.0, 1e4}) {
+            const Primitive w = r.sample(xi);
+            REQUIRE(finite(w));
+            REQUIRE(w.rho > 0.0);
+            REQUIRE(w.p >= 0.0);
+        }
+    }
+}
