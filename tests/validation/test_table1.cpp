@@ -1,0 +1,51 @@
+// The six shock tubes of Table 1 with every scheme: each runs to t_f and stays within an L1(rho)
+// bound of the exact solution (eq. 34). Test 1's bounds are the targets of the core issue; the
+// others are today's measured values (README table) plus 15%, so a regression shows.
+#include <doctest/doctest.h>
+
+#include <map>
+
+#include "run_case.hpp"
+
+namespace {
+
+struct Variant {
+    const char* name;
+    std::vector<std::string> sets;
+};
+
+const std::vector<Variant> variants = {
+    {"rsph", {"scheme=rsph"}},
+    {"sph", {"scheme=sph"}},
+    {"gsph", {"scheme=gsph", "gsph.order=1", "riemann=hllc"}},
+    {"gsph2", {"scheme=gsph", "gsph.order=2", "riemann=hllc"}},
+};
+
+// bound[test][variant]
+const std::map<int, std::map<std::string, double>> bound = {
+    {1, {{"rsph", 0.00500}, {"sph", 0.00600}, {"gsph", 0.0150}, {"gsph2", 0.00610}}},
+    {2, {{"rsph", 0.00626}, {"sph", 0.00761}, {"gsph", 0.0145}, {"gsph2", 0.00812}}},
+    {3, {{"rsph", 0.00907}, {"sph", 0.00812}, {"gsph", 0.0214}, {"gsph2", 0.0122}}},
+    {4, {{"rsph", 0.0586}, {"sph", 0.0476}, {"gsph", 0.0664}, {"gsph2", 0.0580}}},
+    {5, {{"rsph", 0.00583}, {"sph", 0.00336}, {"gsph", 0.00700}, {"gsph2", 0.00410}}},
+    {6, {{"rsph", 0.0653}, {"sph", 0.111}, {"gsph", 0.0995}, {"gsph2", 0.0657}}},
+};
+
+}  // namespace
+
+TEST_CASE("Table 1: all six shock tubes, every scheme, L1(rho) against the exact solution") {
+    for (int test = 1; test <= 6; ++test) {
+        for (const auto& v : variants) {
+            const std::string file = "shock_tube_test" + std::to_string(test) + ".yaml";
+            CAPTURE(file);
+            const std::string variant = v.name;
+            CAPTURE(variant);
+            const auto r = rsph::test::run_case(file, v.sets);
+            REQUIRE_MESSAGE(r.failure.empty(), r.failure);
+            CHECK(r.time == rsph::test::case_params(file, {}).real("t_end"));  // lands exactly on t_f
+            MESSAGE("Test " << test << " " << variant << ": L1(rho) = " << r.l1.rho);
+            CHECK(r.l1.rho <= bound.at(test).at(v.name));
+            CHECK(r.l1.rho > 0.0);
+        }
+    }
+}
