@@ -9,7 +9,7 @@ import sys
 
 rows = []
 for arg in sys.argv[1:]:
-    label, _, d = arg.partition("=")
+    label, _, d = arg.rpartition("=")
     with open(os.path.join(d, "summary.json")) as f:
         s = json.load(f)
     if s["status"] != "ok":

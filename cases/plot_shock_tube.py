@@ -51,7 +51,7 @@ def main(argv):
         elif out is None:
             out = a
         else:
-            label, _, d = a.partition("=")
+            label, _, d = a.rpartition("=")
             runs.append((label, d))
     if out is None or not runs:
         sys.exit(__doc__)

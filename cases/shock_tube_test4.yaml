@@ -13,5 +13,5 @@ t_end: 0.05
 boundary: far_field
 scheme: rsph
 # RSPH samples a narrower range here, as the paper does for Tests 4 and 6 (Figs. 9 and 11):
-# measured L1(rho) with w = 0.6 / 0.3 is 0.078 / 0.049 (Test 4) and 0.119 / 0.054 (Test 6).
+# measured L1(rho) with w = 0.6 / 0.3 is 0.096 / 0.051 (Test 4) and 0.151 / 0.057 (Test 6).
 rsph.sample_range: 0.3
