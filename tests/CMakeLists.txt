@@ -12,3 +12,14 @@ add_executable(rsph_validation_tests unit/main.cpp ${RSPH_VALIDATION_TESTS})
 target_link_libraries(rsph_validation_tests PRIVATE rsph_engine doctest::doctest rsph_warnings)
 target_compile_definitions(rsph_validation_tests PRIVATE RSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME validation COMMAND rsph_validation_tests)
+
+# The real clients open a run: yt's GADGET-HDF5 reader and ParaView's XDMF readers. Skipped
+# (exit 77) where python3-yt / paraview are not installed.
+add_test(NAME client_run COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --quiet
+         --out ${CMAKE_CURRENT_BINARY_DIR}/client_run --set output.interval=0.05)
+set_tests_properties(client_run PROPERTIES FIXTURES_SETUP client_run)
+foreach(client yt paraview)
+  add_test(NAME client_${client} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/clients/check_${client}.py
+           ${CMAKE_CURRENT_BINARY_DIR}/client_run)
+  set_tests_properties(client_${client} PROPERTIES FIXTURES_REQUIRED client_run SKIP_RETURN_CODE 77)
+endforeach()

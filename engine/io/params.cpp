@@ -21,10 +21,10 @@ void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::st
             const std::string key = kv.first.as<std::string>();
             flatten(kv.second, prefix.empty() ? key : prefix + "." + key, out, source);
         }
-    } else if (node.IsScalar()) {
-        out[prefix] = node.Scalar();
-    } else if (node.IsNull()) {
-        out[prefix] = "";
+    } else if (node.IsScalar() || node.IsNull()) {
+        // The same key twice (or nested and dotted forms of one key) is an error, not "last wins".
+        if (!out.emplace(prefix, node.IsNull() ? std::string() : node.Scalar()).second)
+            throw ParamError(message(source, prefix, "given more than once"));
     } else {
         throw ParamError(message(source, prefix, "expected a single value, got a list"));
     }

@@ -58,6 +58,7 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
             const double ma = parts.m[a];
             double h = parts.h[a];
             double rho = 0.0;
+            double h_of_rho = h;  // the h that `rho` was summed with
             bool converged = false;
             int it = 0;
             for (; it < prm.max_iterations; ++it) {
@@ -74,6 +75,7 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
                     rho += mb * Kernel::w(r[k], h);
                     drho_dh += mb * Kernel::dw_dh(r[k], h);
                 }
+                h_of_rho = h;
                 const double target = ma * hf_d / std::pow(h, D);  // density the current h asks for
                 const double g = rho - target;
                 if (std::abs(g) <= prm.tolerance * rho) {
@@ -87,7 +89,7 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
             }
             iterations[a] = it;
             failed[a] = converged ? 0 : 1;
-            parts.h[a] = h;
+            parts.h[a] = h_of_rho;  // consistent with rho even if the iteration did not converge
             parts.rho[a] = rho;
             parts.p[a] = eos.pressure(rho, parts.e[a]);
             parts.c[a] = eos.sound_speed(rho, parts.p[a]);

@@ -1,0 +1,231 @@
+// The real `rsph` binary on case files written to a fresh directory: every bad input exits
+// non-zero with one stderr line naming the key and the file and leaves no output folder; a tiny
+// good case writes the whole output folder with nothing temporary left; --help lists every key.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/shock_tube_case.hpp"
+#include "io/params.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        static std::atomic<int> counter{0};
+        path = fs::temp_directory_path() /
+               ("rsph_test_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
+std::string slurp(const fs::path& f) {
+    std::ifstream is(f, std::ios::binary);
+    std::ostringstream os;
+    os << is.rdbuf();
+    return os.str();
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+    std::vector<std::string> out;
+    std::istringstream is(s);
+    for (std::string l; std::getline(is, l);) out.push_back(l);
+    return out;
+}
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+// Run `rsph <args>` with `dir` as working directory, stdout and stderr to files there.
+Result run_rsph(const fs::path& dir, const std::string& args) {
+    const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
+    const std::string cmd = "cd '" + dir.string() + "' && '" RSPH_BINARY "' " + args + " > '" + o.string() +
+                            "' 2> '" + e.string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(o);
+    r.err = slurp(e);
+    fs::remove(o);
+    fs::remove(e);
+    return r;
+}
+
+const std::string test1 = R"(case: shock_tube
+description: "Test 1, tiny"
+dimension: 1
+gamma: 1.4
+left:  {rho: 1.0, p: 1.0, v: 0}
+right: {rho: 0.25, p: 0.1795, v: 0}
+x_min: -0.4
+x_max: 0.4
+x_interface: 0.0
+mass: 0.02
+t_end: 0.02
+boundary: far_field
+)";
+
+// test1 with the line starting with `prefix` replaced (empty: deleted).
+std::string with_line(const std::string& prefix, const std::string& line) {
+    std::string out;
+    for (const auto& l : lines_of(test1)) {
+        if (l.rfind(prefix, 0) == 0) {
+            if (!line.empty()) out += line + "\n";
+        } else {
+            out += l + "\n";
+        }
+    }
+    return out;
+}
+
+// 'key', as the messages quote it.
+std::string quoted(const std::string& key) {
+    std::string q;
+    q.reserve(key.size() + 2);
+    q.push_back('\'');
+    q.append(key);
+    q.push_back('\'');
+    return q;
+}
+
+void write(const fs::path& f, const std::string& text) {
+    std::ofstream os(f, std::ios::binary);
+    os << text;
+}
+
+}  // namespace
+
+TEST_CASE("cli: bad case files fail with one line naming the key and the file, and write nothing") {
+    struct Bad {
+        const char* name;
+        std::string text;
+        const char* key;
+    };
+    const std::vector<Bad> cases = {
+        {"unknown_key", test1 + "colour: blue\n", "colour"},
+        {"missing_key", with_line("left:", "left: {p: 1.0, v: 0}"), "left.rho"},
+        {"wrong_type", with_line("mass:", "mass: abc"), "mass"},
+        {"rho_negative", with_line("left:", "left: {rho: -1, p: 1.0, v: 0}"), "left.rho"},
+        {"rho_zero", with_line("right:", "right: {rho: 0, p: 0.1795, v: 0}"), "right.rho"},
+        {"p_zero", with_line("right:", "right: {rho: 0.25, p: 0, v: 0}"), "right.p"},
+        {"p_negative", with_line("left:", "left: {rho: 1.0, p: -2, v: 0}"), "left.p"},
+        {"t_end_zero", with_line("t_end:", "t_end: 0"), "t_end"},
+        {"t_end_negative", with_line("t_end:", "t_end: -0.1"), "t_end"},
+        {"unknown_scheme", test1 + "scheme: foo\n", "scheme"},
+        {"unknown_riemann", test1 + "riemann: godunov\n", "riemann"},
+        {"x_interface_outside", with_line("x_interface:", "x_interface: 0.9"), "x_interface"},
+    };
+    TempDir tmp;
+    for (const auto& c : cases) {
+        CAPTURE(c.name);
+        const fs::path file = tmp.path / (std::string(c.name) + ".yaml");
+        const fs::path out = tmp.path / (std::string("out_") + c.name);
+        write(file, c.text);
+        const Result r = run_rsph(tmp.path, "run '" + file.string() + "' --out '" + out.string() + "' --quiet --threads 2");
+        CAPTURE(r.err);
+        CHECK(r.code != 0);
+        const auto lines = lines_of(r.err);
+        CHECK(lines.size() == 1);
+        if (!lines.empty()) {
+            CHECK(lines[0].find(file.string()) != std::string::npos);
+            CHECK(lines[0].find(quoted(c.key)) != std::string::npos);
+        }
+        CHECK_FALSE(fs::exists(out));
+    }
+    // --set is validated the same way, and the default output folder is not created either
+    write(tmp.path / "good.yaml", test1);
+    const Result r = run_rsph(tmp.path, "run good.yaml --set left.density=1 --quiet");
+    CHECK(r.code != 0);
+    CHECK(lines_of(r.err).size() == 1);
+    CHECK(r.err.find("good.yaml") != std::string::npos);
+    CHECK(r.err.find(quoted("left.density")) != std::string::npos);
+    CHECK_FALSE(fs::exists(tmp.path / "out"));
+    // a missing case file
+    const Result missing = run_rsph(tmp.path, "run no_such_case.yaml --quiet");
+    CHECK(missing.code != 0);
+    CHECK(missing.err.find("no_such_case.yaml") != std::string::npos);
+    CHECK_FALSE(fs::exists(tmp.path / "out"));
+}
+
+TEST_CASE("cli: a tiny good case writes the whole output folder") {
+    TempDir tmp;
+    const fs::path file = tmp.path / "tiny.yaml";
+    const fs::path out = tmp.path / "result";
+    write(file, test1);
+    const Result r = run_rsph(tmp.path, "run '" + file.string() + "' --out '" + out.string() + "' --quiet --threads 2");
+    CAPTURE(r.err);
+    CAPTURE(r.out);
+    REQUIRE(r.code == 0);
+    CHECK(r.err.empty());
+    CHECK(fs::is_regular_file(out / "snapshot_0000.h5"));
+    CHECK(fs::is_regular_file(out / "snapshots.xmf"));
+    CHECK(fs::is_regular_file(out / "summary.json"));
+    CHECK(fs::is_regular_file(out / "exact.csv"));
+
+    std::vector<std::string> snapshots;
+    std::size_t tmp_files = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("snapshot_", 0) == 0 && e.path().extension() == ".h5") snapshots.push_back(name);
+        if (e.path().extension() == ".tmp" || name.find(".tmp") != std::string::npos) ++tmp_files;
+    }
+    CHECK(tmp_files == 0);
+    // output.interval 0: the initial and the final snapshot, both in the index
+    CHECK(snapshots.size() == 2);
+    CHECK(fs::is_regular_file(out / "snapshot_0001.h5"));
+    const std::string xmf = slurp(out / "snapshots.xmf");
+    CHECK(xmf.find("snapshot_0000.h5") != std::string::npos);
+    CHECK(xmf.find("snapshot_0001.h5") != std::string::npos);
+
+    const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+    CHECK(summary.at("status") == "ok");
+    CHECK(summary.at("time").get<double>() == doctest::Approx(0.02));
+    CHECK(summary.at("parameters").at("mass").get<double>() == 0.02);
+    CHECK(summary.at("parameters").at("scheme") == "rsph");
+    CHECK(slurp(out / "exact.csv").rfind("x,rho,v,p,e\n", 0) == 0);
+}
+
+TEST_CASE("cli: --help lists every key with its default") {
+    TempDir tmp;
+    for (const char* args : {"--help", "run --help"}) {
+        CAPTURE(args);
+        const Result r = run_rsph(tmp.path, args);
+        CHECK(r.code == 0);
+        const std::string text = r.out + r.err;
+        for (const auto& k : rsph::shock_tube_schema().keys) {
+            CAPTURE(k.path);
+            const std::string def = k.default_value ? (k.default_value->empty() ? "\"\"" : *k.default_value) : "REQUIRED";
+            bool found = false;
+            for (const auto& l : lines_of(text))
+                if (l.rfind("  " + k.path + " (", 0) == 0 && l.find("= " + def) != std::string::npos) found = true;
+            CHECK(found);
+        }
+        CHECK(text.find("  rsph.sample_range (a number) = 0.6") != std::string::npos);
+        CHECK(text.find("  sph.alpha (a number) = 1.0") != std::string::npos);
+        CHECK(text.find("  h_factor (a number) = 0.9") != std::string::npos);
+        CHECK(text.find("  left.rho (a number) = REQUIRED") != std::string::npos);
+    }
+    CHECK_FALSE(fs::exists(tmp.path / "out"));
+}

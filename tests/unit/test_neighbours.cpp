@@ -1,0 +1,316 @@
+// Neighbour search against brute force: the kd-tree radius query (minimum image on periodic
+// axes), the candidate lists and the canonical pair list with its per-particle CSR index, on
+// random point sets in 1, 2 and 3 dimensions with variable h. Also the box's minimum-image
+// displacement (bitwise antisymmetric) and wrap.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <numeric>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "core/box.hpp"
+#include "core/particles.hpp"
+#include "kernels/gaussian.hpp"
+#include "neighbours/candidates.hpp"
+#include "neighbours/kdtree.hpp"
+#include "neighbours/pair_list.hpp"
+
+using namespace rsph;
+
+namespace {
+
+template <int D>
+Box<D> make_box(std::uint32_t periodic_mask) {
+    Box<D> box;
+    for (int k = 0; k < D; ++k) {
+        box.lo[k] = -0.5 + 0.25 * k;       // not at the origin
+        box.hi[k] = box.lo[k] + 1.0 + 0.2 * k;  // not a cube
+        box.periodic[k] = (periodic_mask >> k) & 1u;
+    }
+    return box;
+}
+
+// n random points in the box, h in [h0, 4 h0] (some exactly h0, to exercise the owner tie-break),
+// ids 0..n-1 in shuffled order, a fraction of boundary particles.
+template <int D>
+Particles<D> random_particles(const Box<D>& box, std::size_t n, double h0, double boundary_fraction,
+                              std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    std::vector<std::uint64_t> ids(n);
+    std::iota(ids.begin(), ids.end(), std::uint64_t{0});
+    std::shuffle(ids.begin(), ids.end(), rng);
+    Particles<D> p;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec<D> x;
+        for (int k = 0; k < D; ++k) x[k] = box.lo[k] + u01(rng) * (box.hi[k] - box.lo[k]);
+        const double h = u01(rng) < 0.2 ? h0 : h0 * (1.0 + 3.0 * u01(rng));
+        const auto kind = u01(rng) < boundary_fraction ? ParticleKind::boundary : ParticleKind::fluid;
+        p.append(x, Vec<D>::Zero(), 1.0, 1.0, 1.0, 1.0, h, ids[i], kind);
+    }
+    return p;
+}
+
+// h0 = fraction * mean spacing; the largest query radius (3 * 4 h0 * 1.2) must stay below half
+// the shortest periodic length.
+template <int D>
+double pick_h0(std::size_t n, double fraction) {
+    const double dx = 1.0 / std::pow(static_cast<double>(n), 1.0 / D);
+    const double h0 = fraction * dx;
+    REQUIRE(3.0 * 4.0 * h0 * 1.2 < 0.5);
+    return h0;
+}
+
+template <int D>
+std::vector<std::uint32_t> brute_radius(const Box<D>& box, const std::vector<Vec<D>>& x, const Vec<D>& q,
+                                        double radius) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t j = 0; j < x.size(); ++j)
+        if (box.displacement(q, x[j]).norm() < radius) out.push_back(static_cast<std::uint32_t>(j));
+    return out;
+}
+
+template <int D>
+void check_radius_query(std::uint32_t periodic_mask, std::size_t n, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    const Box<D> box = make_box<D>(periodic_mask);
+    const double h0 = pick_h0<D>(n, 0.5);
+    const auto parts = random_particles<D>(box, n, h0, 0.0, rng);
+    KdTree<D> tree;
+    tree.build(parts.x, box);
+    REQUIRE(tree.size() == n);
+
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    std::vector<std::uint32_t> got;
+    std::vector<std::pair<std::uint32_t, double>> scratch;
+    std::size_t total = 0, mismatches = 0;
+    // queries at particles and at random points; the radius spans the whole candidate range
+    const std::size_t nq = 400;
+    for (std::size_t s = 0; s < nq; ++s) {
+        Vec<D> q;
+        if (s % 2 == 0) {
+            q = parts.x[(s * 7919) % n];
+        } else {
+            for (int k = 0; k < D; ++k) q[k] = box.lo[k] + u01(rng) * (box.hi[k] - box.lo[k]);
+        }
+        // every 10th query sits right at a face, where the periodic images matter most
+        if (s % 10 == 3) q[0] = box.lo[0];
+        if (s % 10 == 7) q[D - 1] = std::nextafter(box.hi[D - 1], box.lo[D - 1]);
+        const double radius = 3.0 * h0 * (1.0 + 3.0 * u01(rng)) * 1.2;
+        tree.radius_query(q, radius, got, scratch);
+        const auto want = brute_radius(box, parts.x, q, radius);
+        total += want.size();
+        if (got != want) ++mismatches;
+        CHECK(std::is_sorted(got.begin(), got.end()));
+    }
+    CHECK(mismatches == 0);
+    CHECK(total > nq);  // the queries found something
+}
+
+// All unordered pairs within 3 max(h_a, h_b), not both boundary, encoded (min index, max index)
+// as one sorted 64-bit key.
+std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
+    return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+}
+
+template <int D>
+std::vector<std::uint64_t> brute_pairs(const Box<D>& box, const Particles<D>& p) {
+    std::vector<std::uint64_t> out;
+    const std::size_t n = p.size();
+    for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = a + 1; b < n; ++b) {
+            if (p.kind[a] == ParticleKind::boundary && p.kind[b] == ParticleKind::boundary) continue;
+            const double r = box.displacement(p.x[a], p.x[b]).norm();
+            if (r < 3.0 * std::max(p.h[a], p.h[b]))
+                out.push_back(pair_key(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)));
+        }
+    return out;  // ascending by construction
+}
+
+template <int D>
+void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    const Box<D> box = make_box<D>(periodic_mask);
+    const double h0 = pick_h0<D>(n, D == 3 ? 0.35 : 0.5);  // 3D: ~80 neighbours, not ~160
+    const auto parts = random_particles<D>(box, n, h0, 0.15, rng);
+    const auto want = brute_pairs(box, parts);
+    REQUIRE(want.size() > n);
+
+    KdTree<D> tree;
+    tree.build(parts.x, box);
+    for (double margin : {1.0, 1.2}) {
+        CAPTURE(margin);
+        NeighbourCandidates cand;
+        query_candidates<D, GaussianKernel<D>>(tree, parts, margin, cand);
+        REQUIRE(cand.list.size() == n);
+        REQUIRE(cand.radius.size() == n);
+        std::size_t bad_lists = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            CHECK(cand.radius[i] == GaussianKernel<D>::support(parts.h[i]) * margin);
+            const auto& l = cand.list[i];
+            if (!std::is_sorted(l.begin(), l.end()) || !std::binary_search(l.begin(), l.end(), i)) ++bad_lists;
+        }
+        CHECK(bad_lists == 0);
+
+        PairList pairs;
+        build_pair_list<D, GaussianKernel<D>>(parts, box, cand, pairs);
+        const std::size_t np = pairs.size();
+        REQUIRE(pairs.right.size() == np);
+
+        // the same set, each pair once, oriented by id, never two boundary particles
+        std::vector<std::uint64_t> got;
+        got.reserve(np);
+        std::size_t bad_orientation = 0, self_pairs = 0, boundary_pairs = 0;
+        for (std::size_t k = 0; k < np; ++k) {
+            const std::uint32_t l = pairs.left[k], r = pairs.right[k];
+            if (l == r) ++self_pairs;
+            if (!(parts.id[l] < parts.id[r])) ++bad_orientation;
+            if (parts.kind[l] == ParticleKind::boundary && parts.kind[r] == ParticleKind::boundary) ++boundary_pairs;
+            got.push_back(pair_key(l, r));
+        }
+        std::sort(got.begin(), got.end());
+        CHECK(self_pairs == 0);
+        CHECK(bad_orientation == 0);
+        CHECK(boundary_pairs == 0);
+        CHECK(std::adjacent_find(got.begin(), got.end()) == got.end());  // no pair twice
+        CHECK(got == want);
+
+        // CSR: per particle, exactly its pairs, in ascending pair index
+        REQUIRE(pairs.offset.size() == n + 1);
+        REQUIRE(pairs.pair_of.size() == 2 * np);
+        CHECK(pairs.offset[0] == 0);
+        CHECK(pairs.offset[n] == 2 * np);
+        std::vector<std::vector<std::uint32_t>> expected(n);
+        for (std::size_t k = 0; k < np; ++k) {
+            expected[pairs.left[k]].push_back(static_cast<std::uint32_t>(k));
+            expected[pairs.right[k]].push_back(static_cast<std::uint32_t>(k));
+        }
+        std::size_t bad_csr = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::vector<std::uint32_t> slice(pairs.pair_of.begin() + pairs.offset[i],
+                                                   pairs.pair_of.begin() + pairs.offset[i + 1]);
+            if (slice != expected[i]) ++bad_csr;  // expected[i] is ascending by construction
+        }
+        CHECK(bad_csr == 0);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("neighbours: kd-tree radius query equals brute force") {
+    for (std::uint32_t mask : {0u, 1u}) {
+        CAPTURE(mask);
+        check_radius_query<1>(mask, 3000, 11 + mask);
+    }
+    for (std::uint32_t mask : {0u, 1u, 3u}) {
+        CAPTURE(mask);
+        check_radius_query<2>(mask, 3000, 21 + mask);
+    }
+    for (std::uint32_t mask : {0u, 5u, 7u}) {
+        CAPTURE(mask);
+        check_radius_query<3>(mask, 4000, 31 + mask);
+    }
+}
+
+TEST_CASE("neighbours: pair list equals brute force, oriented by id, with its CSR index") {
+    for (std::uint32_t mask : {0u, 1u}) {
+        CAPTURE(mask);
+        check_pair_list<1>(mask, 3000, 41 + mask);
+    }
+    for (std::uint32_t mask : {0u, 3u}) {
+        CAPTURE(mask);
+        check_pair_list<2>(mask, 2500, 51 + mask);
+    }
+    for (std::uint32_t mask : {0u, 2u, 7u}) {
+        CAPTURE(mask);
+        check_pair_list<3>(mask, 3000, 61 + mask);
+    }
+}
+
+TEST_CASE("neighbours: empty and single-particle sets") {
+    const Box<2> box = make_box<2>(3u);
+    Particles<2> parts;
+    KdTree<2> tree;
+    tree.build(parts.x, box);
+    NeighbourCandidates cand;
+    query_candidates<2, GaussianKernel<2>>(tree, parts, 1.2, cand);
+    PairList pairs;
+    build_pair_list<2, GaussianKernel<2>>(parts, box, cand, pairs);
+    CHECK(pairs.size() == 0);
+    CHECK(pairs.offset.size() == 1);
+
+    parts.append(Vec<2>(0.1, 0.9), Vec<2>::Zero(), 1.0, 1.0, 1.0, 1.0, 0.05, 0, ParticleKind::fluid);
+    tree.build(parts.x, box);
+    query_candidates<2, GaussianKernel<2>>(tree, parts, 1.2, cand);
+    REQUIRE(cand.list.size() == 1);
+    CHECK(cand.list[0] == std::vector<std::uint32_t>{0});  // itself, once, despite the periodic images
+    build_pair_list<2, GaussianKernel<2>>(parts, box, cand, pairs);
+    CHECK(pairs.size() == 0);
+}
+
+TEST_CASE("box: minimum-image displacement is bitwise antisymmetric") {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const Box<3> box = make_box<3>(7u);
+    const Box<3> mixed = make_box<3>(5u);
+    std::size_t asym = 0, too_long = 0;
+    for (int s = 0; s < 20000; ++s) {
+        Vec<3> a, b;
+        for (int k = 0; k < 3; ++k) {
+            const double L = box.hi[k] - box.lo[k];
+            a[k] = box.lo[k] + u01(rng) * L;
+            b[k] = box.lo[k] + u01(rng) * L;
+        }
+        for (const Box<3>* bx : {&box, &mixed}) {
+            const Vec<3> dab = bx->displacement(a, b), dba = bx->displacement(b, a);
+            for (int k = 0; k < 3; ++k) {
+                if (std::bit_cast<std::uint64_t>(dab[k]) != std::bit_cast<std::uint64_t>(-dba[k])) ++asym;
+                const double L = bx->hi[k] - bx->lo[k];
+                if (bx->periodic[k] ? std::abs(dab[k]) > 0.5 * L : dab[k] != a[k] - b[k]) ++too_long;
+            }
+        }
+    }
+    CHECK(asym == 0);
+    CHECK(too_long == 0);
+}
+
+TEST_CASE("box: wrap puts points into [lo, hi) on periodic axes") {
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-5.0, 5.0);
+    const Box<3> box = make_box<3>(3u);  // axis 2 not periodic
+    std::size_t outside = 0, moved_wrongly = 0, changed_fixed_axis = 0;
+    auto check_one = [&](const Vec<3>& x) {
+        const Vec<3> w = box.wrap(x);
+        for (int k = 0; k < 3; ++k) {
+            if (!box.periodic[k]) {
+                if (w[k] != x[k]) ++changed_fixed_axis;
+                continue;
+            }
+            if (!(w[k] >= box.lo[k] && w[k] < box.hi[k])) ++outside;
+            const double L = box.hi[k] - box.lo[k];
+            const double shifts = (w[k] - x[k]) / L;  // a whole number of periods
+            if (std::abs(shifts - std::round(shifts)) > 1e-9) ++moved_wrongly;
+        }
+    };
+    for (int s = 0; s < 20000; ++s) check_one(Vec<3>(u(rng), u(rng), u(rng)));
+    // edges: exactly lo and hi, just below lo (floor rounds the shifted value up to hi)
+    for (int k = 0; k < 2; ++k) {
+        for (double x : {box.lo[k], box.hi[k], std::nextafter(box.lo[k], -10.0), std::nextafter(box.hi[k], 10.0),
+                         std::nextafter(box.hi[k], -10.0), box.lo[k] - 1e-17, box.hi[k] + 3.0 * (box.hi[k] - box.lo[k])}) {
+            Vec<3> p(0.1, 0.3, 0.7);
+            p[k] = x;
+            check_one(p);
+        }
+    }
+    CHECK(outside == 0);
+    CHECK(moved_wrongly == 0);
+    CHECK(changed_fixed_axis == 0);
+    // points inside stay bitwise where they are
+    const Vec<3> inside(0.0, 0.5, 0.9);
+    CHECK(box.wrap(inside) == inside);
+}

@@ -1,0 +1,252 @@
+// Case files (io/params): a valid shock_tube file resolves every default; each bad input is one
+// ParamError naming the key and the file; --set overrides win over the file; semantic checks of
+// shock_tube_from_params; to_json gives typed values.
+#include <doctest/doctest.h>
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "cases/scheme_keys.hpp"
+#include "cases/shock_tube_case.hpp"
+#include "io/params.hpp"
+
+using namespace rsph;
+using io::ParamError;
+
+namespace {
+
+const char* const source = "cases/test1_variant.yaml";
+
+const io::Schema& schema_for(const std::string& name, const std::string& src) {
+    if (name == "shock_tube") return shock_tube_schema();
+    throw ParamError(src + ": key 'case': unknown case '" + name + "'");
+}
+
+const std::string test1 = R"(# Table 1, Test 1
+case: shock_tube
+description: "Test 1"
+dimension: 1
+gamma: 1.4
+left:  {rho: 1.0, p: 1.0, v: 0}
+right: {rho: 0.25, p: 0.1795, v: 0}
+x_min: -0.4
+x_max: 0.4
+x_interface: 0.0
+mass: 0.003
+t_end: 0.17
+boundary: far_field
+)";
+
+io::Params parse(const std::string& text, const std::vector<std::string>& sets = {}) {
+    return io::params_from_text(text, source, sets, schema_for);
+}
+
+// Replace the line starting with `prefix` (e.g. "mass:") by `line`; empty `line` deletes it.
+std::string with_line(const std::string& prefix, const std::string& line) {
+    std::string out;
+    std::size_t pos = 0;
+    bool found = false;
+    while (pos < test1.size()) {
+        const std::size_t end = test1.find('\n', pos);
+        const std::string l = test1.substr(pos, end - pos);
+        if (l.rfind(prefix, 0) == 0) {
+            found = true;
+            if (!line.empty()) out += line + "\n";
+        } else {
+            out += l + "\n";
+        }
+        pos = end + 1;
+    }
+    REQUIRE(found);
+    return out;
+}
+
+// The error message of parsing `text` (with `sets`); fails the test if nothing is thrown.
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
+    try {
+        parse(text, sets);
+    } catch (const ParamError& e) {
+        return e.what();
+    }
+    FAIL("no ParamError");
+    return {};
+}
+
+void check_names(const std::string& msg, const std::string& key) {
+    CAPTURE(msg);
+    CHECK(msg.find(source) != std::string::npos);
+    CHECK(msg.find("'" + key + "'") != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("params: a valid Test-1 file resolves every key, with defaults") {
+    const auto p = parse(test1);
+    CHECK(p.source == source);
+    // every schema key is resolved
+    for (const auto& k : shock_tube_schema().keys) {
+        CAPTURE(k.path);
+        CHECK(p.values.count(k.path) == 1);
+    }
+    CHECK(p.values.size() == shock_tube_schema().keys.size());
+    CHECK(p.string("case") == "shock_tube");
+    CHECK(p.real("left.rho") == 1.0);
+    CHECK(p.real("right.p") == 0.1795);
+    CHECK(p.real("mass") == 0.003);
+    CHECK(p.real("t_end") == 0.17);
+    // defaults
+    CHECK(p.string("scheme") == "rsph");
+    CHECK(p.string("riemann") == "hllc");
+    CHECK(p.string("integrator") == "auto");
+    CHECK(p.real("cfl") == 0.25);
+    CHECK(p.real("h_factor") == 0.9);
+    CHECK(p.real("h_tolerance") == 1e-10);
+    CHECK(p.integer("h_max_iterations") == 60);
+    CHECK(p.real("rsph.sample_range") == 0.6);
+    CHECK(p.real("sph.alpha") == 1.0);
+    CHECK(p.integer("gsph.order") == 1);
+    CHECK(p.real("output.interval") == 0.0);
+    // which keys the file gave
+    CHECK(p.explicitly_set("mass"));
+    CHECK(p.explicitly_set("left.rho"));
+    CHECK_FALSE(p.explicitly_set("scheme"));
+    CHECK_FALSE(p.explicitly_set("cfl"));
+
+    const auto setup = shock_tube_from_params(p);
+    CHECK(setup.left.rho == 1.0);
+    CHECK(setup.right.rho == 0.25);
+    CHECK(setup.x_interface == 0.0);
+    CHECK(setup.h_factor == 0.9);
+    const auto d = density_from_params(p);
+    CHECK(d.h_factor == 0.9);
+    CHECK(d.max_iterations == 60);
+}
+
+TEST_CASE("params: every bad input is a ParamError naming the key and the file") {
+    struct Bad {
+        const char* what;
+        std::string text;
+        const char* key;
+    };
+    const std::vector<Bad> cases = {
+        {"unknown key", test1 + "colour: blue\n", "colour"},
+        {"unknown nested key", test1 + "sph: {alpha: 1, gamma: 2}\n", "sph.gamma"},
+        {"missing required key", with_line("left:", "left: {p: 1.0, v: 0}"), "left.rho"},
+        {"missing t_end", with_line("t_end:", ""), "t_end"},
+        {"wrong type", with_line("mass:", "mass: abc"), "mass"},
+        {"wrong integer", test1 + "h_max_iterations: 2.5\n", "h_max_iterations"},
+        {"non-positive density", with_line("left:", "left: {rho: -1, p: 1.0, v: 0}"), "left.rho"},
+        {"zero density", with_line("right:", "right: {rho: 0, p: 0.1795, v: 0}"), "right.rho"},
+        {"non-positive pressure", with_line("right:", "right: {rho: 0.25, p: -0.1, v: 0}"), "right.p"},
+        {"zero pressure", with_line("left:", "left: {rho: 1.0, p: 0, v: 0}"), "left.p"},
+        {"t_end 0", with_line("t_end:", "t_end: 0"), "t_end"},
+        {"negative t_end", with_line("t_end:", "t_end: -1"), "t_end"},
+        {"unknown scheme", test1 + "scheme: foo\n", "scheme"},
+        {"unknown riemann solver", test1 + "riemann: godunov\n", "riemann"},
+        {"cfl above 1", test1 + "cfl: 1.5\n", "cfl"},
+        {"not a number", with_line("x_max:", "x_max: nan"), "x_max"},
+        {"a list", with_line("gamma:", "gamma: [1.4, 1.67]"), "gamma"},
+        {"unknown boundary", with_line("boundary:", "boundary: reflective"), "boundary"},
+    };
+    for (const auto& c : cases) {
+        CAPTURE(c.what);
+        check_names(error_of(c.text), c.key);
+    }
+}
+
+TEST_CASE("params: the message says what is wrong") {
+    CHECK(error_of(with_line("mass:", "mass: abc")).find("abc") != std::string::npos);
+    CHECK(error_of(test1 + "scheme: foo\n").find("rsph") != std::string::npos);  // lists the choices
+    CHECK(error_of(with_line("left:", "left: {p: 1.0, v: 0}")).find("missing") != std::string::npos);
+}
+
+TEST_CASE("params: a missing or unknown case") {
+    check_names(error_of(with_line("case:", "")), "case");
+    check_names(error_of(with_line("case:", "case: blast_wave")), "case");
+}
+
+TEST_CASE("params: --set overrides win over the file") {
+    const auto p = parse(test1, {"mass=0.01", "left.rho=2.5", "scheme=gsph", "gsph.order=2", "riemann=roe"});
+    CHECK(p.real("mass") == 0.01);
+    CHECK(p.real("left.rho") == 2.5);
+    CHECK(p.real("left.p") == 1.0);  // the rest of the map is untouched
+    CHECK(p.string("scheme") == "gsph");
+    CHECK(p.integer("gsph.order") == 2);
+    CHECK(p.string("riemann") == "roe");
+    CHECK(p.explicitly_set("scheme"));
+    // the last of repeated overrides wins
+    CHECK(parse(test1, {"cfl=0.3", "cfl=0.5"}).real("cfl") == 0.5);
+    // overrides are validated like the file
+    check_names(error_of(test1, {"left.rho=-3"}), "left.rho");
+    check_names(error_of(test1, {"t_end=0"}), "t_end");
+}
+
+TEST_CASE("params: an override with an unknown key throws") {
+    check_names(error_of(test1, {"left.density=1"}), "left.density");
+    check_names(error_of(test1, {"nonsense=1"}), "nonsense");
+    // not key=value at all
+    const std::string msg = error_of(test1, {"mass"});
+    CHECK(msg.find(source) != std::string::npos);
+    CHECK(msg.find("mass") != std::string::npos);
+    CHECK(error_of(test1, {"=3"}).find(source) != std::string::npos);
+}
+
+TEST_CASE("params: shock_tube_from_params rejects inconsistent geometry") {
+    for (const char* x : {"0.5", "-0.4", "0.4", "-2"}) {
+        CAPTURE(x);
+        const auto p = parse(test1, {std::string("x_interface=") + x});
+        try {
+            shock_tube_from_params(p);
+            FAIL("no ParamError");
+        } catch (const ParamError& e) {
+            check_names(e.what(), "x_interface");
+        }
+    }
+    const auto swapped = parse(test1, {"x_min=0.4", "x_max=-0.4"});
+    CHECK_THROWS_AS(shock_tube_from_params(swapped), ParamError);
+    const auto coarse = parse(test1, {"mass=0.5"});
+    try {
+        shock_tube_from_params(coarse);
+        FAIL("no ParamError");
+    } catch (const ParamError& e) {
+        check_names(e.what(), "mass");
+    }
+}
+
+TEST_CASE("params: to_json gives typed values") {
+    const auto p = parse(test1, {"rsph.seed=7"});
+    const auto j = p.to_json(shock_tube_schema());
+    CHECK(j.size() == shock_tube_schema().keys.size());
+    CHECK(j.at("mass").is_number_float());
+    CHECK(j.at("mass").get<double>() == 0.003);
+    CHECK(j.at("cfl").is_number_float());
+    CHECK(j.at("left.v").is_number_float());  // "0" in the file, a real key: a float
+    CHECK(j.at("left.v").get<double>() == 0.0);
+    CHECK(j.at("h_max_iterations").is_number_integer());
+    CHECK(j.at("h_max_iterations").get<long>() == 60);
+    CHECK(j.at("rsph.seed").get<long>() == 7);
+    CHECK(j.at("dimension").is_number_integer());
+    CHECK(j.at("scheme").is_string());
+    CHECK(j.at("scheme").get<std::string>() == "rsph");
+    CHECK(j.at("description").get<std::string>() == "Test 1");
+    for (const auto& k : shock_tube_schema().keys) {
+        CAPTURE(k.path);
+        const auto& v = j.at(k.path);
+        switch (k.type) {
+            case io::KeyType::real: CHECK(v.is_number_float()); break;
+            case io::KeyType::integer: CHECK(v.is_number_integer()); break;
+            case io::KeyType::string: CHECK(v.is_string()); break;
+            case io::KeyType::boolean: CHECK(v.is_boolean()); break;
+        }
+    }
+}
+
+TEST_CASE("params: a key given twice is an error, also as nested and dotted forms") {
+    const std::string twice = error_of(test1 + "gamma: 1.4\ngamma: 1.3\n");
+    CHECK(twice.find("'gamma'") != std::string::npos);
+    CHECK(twice.find("more than once") != std::string::npos);
+    const std::string mixed = error_of(test1 + "left.rho: 5\n");
+    CHECK(mixed.find("'left.rho'") != std::string::npos);
+    CHECK(mixed.find(source) != std::string::npos);
+}
