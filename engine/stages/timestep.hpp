@@ -8,6 +8,7 @@
 // outer states, and over-cools the central particles until e < 0 (measured; see README).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/box.hpp"
 #include "core/parallel.hpp"
