@@ -9,7 +9,7 @@ void add_scheme_keys(io::Schema& s) {
     auto& k = s.keys;
     k.push_back(io::key("scheme", KeyType::string, "rsph", "sph: standard SPH + Monaghan viscosity; gsph: Godunov SPH; rsph: random-choice SPH").one_of({"sph", "gsph", "rsph"}));
     k.push_back(io::key("riemann", KeyType::string, "hllc", "Riemann solver of the pair problem (gsph, rsph)").one_of({"hllc", "roe", "exact"}));
-    k.push_back(io::key("integrator", KeyType::string, "auto", "auto: euler for sph, time_centred (eq. 25) for gsph and rsph").one_of({"auto", "euler", "time_centred"}));
+    k.push_back(io::key("integrator", KeyType::string, "auto", "auto: euler for sph, time_centred (eq. 25) for gsph and rsph").one_of({"auto", "euler", "symplectic_euler", "time_centred"}));
     k.push_back(io::key("gamma", KeyType::real, "1.4", "ratio of specific heats of the ideal gas").greater_than(1.0));
     k.push_back(io::key("cfl", KeyType::real, "0.25", "dt = cfl * min h / vsig, vsig = c_a + c_b - 3 min(0, v_ab.x_ab/r)").greater_than(0.0).at_most(1.0));
     k.push_back(io::key("h_factor", KeyType::real, "0.9", "h = h_factor * (m/rho)^(1/d), iterated with the density sum").greater_than(0.0));

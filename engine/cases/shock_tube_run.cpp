@@ -73,6 +73,7 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     res.time = ctx.time;
     res.end = conserved_totals(ctx.parts);
     res.timers = ctx.timers;
+    res.density = ctx.density_total;
     if (res.failure.empty()) res.l1 = shock_tube_l1(res.setup, ctx.parts, ctx.time);
     res.final_state = std::move(ctx.parts);
 
@@ -105,6 +106,8 @@ nlohmann::json shock_tube_summary(const io::Params& params, const ShockTubeResul
     for (int s = 0; s < static_cast<int>(Stage::count); ++s)
         stages[stage_name(static_cast<Stage>(s))] = r.timers.seconds[s];
     j["stage_seconds"] = stages;
+    j["density_iteration"] = {{"requeried", r.density.requeried}, {"not_converged", r.density.not_converged},
+                              {"max_iterations", r.density.max_iterations_used}};
     return j;
 }
 

@@ -23,6 +23,7 @@ struct ShockTubeResult {
     double wall_seconds = 0.0;
     Particles<1> final_state;
     StageTimers timers;
+    DensityDiagnostics density;
     std::string failure;  // empty on success
 };
 

@@ -62,7 +62,8 @@ struct StepContext {
     NeighbourCandidates candidates;
     PairList pairs;
     PairFluxes<D> fluxes;
-    DensityDiagnostics density_diag;
+    DensityDiagnostics density_diag;   // of the last density stage
+    DensityDiagnostics density_total;  // summed over the run (max for iterations)
     StageTimers timers;
 
     template <class F>
@@ -85,6 +86,9 @@ struct StepContext {
     void stage_density() {
         timed(Stage::density, [&] {
             density_diag = summation_density<D, Kernel>(parts, box, tree, candidates, density, eos);
+            density_total.requeried += density_diag.requeried;
+            density_total.not_converged += density_diag.not_converged;
+            density_total.max_iterations_used = std::max(density_total.max_iterations_used, density_diag.max_iterations_used);
         });
         prepared = true;
     }

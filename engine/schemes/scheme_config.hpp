@@ -11,7 +11,7 @@
 namespace rsph {
 
 enum class SchemeKind { sph, gsph, rsph };
-enum class Integrator { euler, time_centred };
+enum class Integrator { euler, symplectic_euler, time_centred };
 
 inline std::optional<SchemeKind> parse_scheme_kind(std::string_view s) {
     if (s == "sph") return SchemeKind::sph;
@@ -29,11 +29,17 @@ inline std::string_view to_string(SchemeKind k) {
 }
 inline std::optional<Integrator> parse_integrator(std::string_view s) {
     if (s == "euler") return Integrator::euler;
+    if (s == "symplectic_euler") return Integrator::symplectic_euler;
     if (s == "time_centred") return Integrator::time_centred;
     return std::nullopt;
 }
 inline std::string_view to_string(Integrator k) {
-    return k == Integrator::euler ? "euler" : "time_centred";
+    switch (k) {
+        case Integrator::euler: return "euler";
+        case Integrator::symplectic_euler: return "symplectic_euler";
+        case Integrator::time_centred: return "time_centred";
+    }
+    return "?";
 }
 
 enum class SphEnergyForm { symmetric, own_pressure };

@@ -16,7 +16,10 @@ namespace rsph {
 template <int D>
 void accumulate_rates(Particles<D>& parts, const PairList& pairs, const PairFluxes<D>& flux,
                       const SchemeConfig& cfg, double dt) {
-    const bool centred = cfg.integrator == Integrator::time_centred;
+    // The velocity that moves the particle: x* = v + f dt a with f = 0 (forward Euler),
+    // 1 (symplectic Euler: the new velocity) or 1/2 (time-centred, eq. 25).
+    const double f = cfg.integrator == Integrator::time_centred ? 0.5
+                     : cfg.integrator == Integrator::symplectic_euler ? 1.0 : 0.0;
     const bool sph = cfg.kind == SchemeKind::sph;
     parallel_for(parts.size(), [&](std::size_t i) {
         if (parts.kind[i] != ParticleKind::fluid) {
@@ -39,7 +42,7 @@ void accumulate_rates(Particles<D>& parts, const PairList& pairs, const PairFlux
             const std::uint32_t j = partner(pk, s);
             acc -= (parts.m[j] * flux.coef[pk] * s) * flux.axis[pk];
         }
-        const Vec<D> vstar = centred ? Vec<D>(parts.v[i] + 0.5 * dt * acc) : parts.v[i];
+        const Vec<D> vstar = parts.v[i] + (f * dt) * acc;
         double de = 0.0;
         for (std::uint32_t k = first; k < last; ++k) {
             const std::uint32_t pk = pairs.pair_of[k];

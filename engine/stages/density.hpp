@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/box.hpp"
@@ -43,6 +44,7 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
     std::vector<std::uint8_t> requeried(n, 0), failed(n, 0);
     std::vector<int> iterations(n, 0);
     const double hf_d = std::pow(prm.h_factor, D);
+    constexpr double bracket_tolerance = 1e-13;
 
     parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
         std::vector<std::pair<std::uint32_t, double>> scratch;
@@ -59,6 +61,13 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
             double h = parts.h[a];
             double rho = 0.0;
             double h_of_rho = h;  // the h that `rho` was summed with
+            // Bracket of the root of g(h) = rho(h) - m (h_factor/h)^d: g < 0 at lo, g > 0 at hi.
+            // The truncated kernel makes rho(h) jump where a neighbour crosses 3h, so the root can
+            // sit on a jump where |g| never falls below the tolerance; the bracket then closes on
+            // the jump and the iteration stops there.
+            // On a closed bracket the lower end is kept (the neighbour on the jump excluded), so that
+            // round-off in the positions cannot flip the choice (Galilean invariance test).
+            double lo = 0.0, hi = std::numeric_limits<double>::infinity(), rho_lo = 0.0;
             bool converged = false;
             int it = 0;
             for (; it < prm.max_iterations; ++it) {
@@ -82,9 +91,22 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
                     converged = true;
                     break;
                 }
+                if (g < 0.0) {
+                    lo = h;
+                    rho_lo = rho;
+                } else {
+                    hi = h;
+                }
+                if (hi - lo <= bracket_tolerance * h) {
+                    h_of_rho = lo;
+                    rho = rho_lo;
+                    converged = true;
+                    break;
+                }
                 const double dg = drho_dh + D * target / h;
                 double h_new = dg > 0.0 ? h - g / dg : h_from_density<D>(ma, rho, prm.h_factor);
                 h_new = std::clamp(h_new, 0.7 * h, 1.3 * h);  // safeguard: bounded steps
+                if (!(h_new > lo && h_new < hi)) h_new = std::isfinite(hi) ? 0.5 * (lo + hi) : h_new;
                 h = h_new;
             }
             iterations[a] = it;

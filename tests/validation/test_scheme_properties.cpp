@@ -210,3 +210,14 @@ TEST_CASE("Test 1: RSPH resolves the shock more sharply than GSPH order 1 and SP
     CHECK(c_rsph < 0.5 * c_sph);
     CHECK(c_rsph < 0.02);  // measured 0.016; GSPH order 1: 0.012 (README)
 }
+
+TEST_CASE("the h-rho iteration converges for every particle and step, also where the truncated kernel jumps") {
+    // h_factor 1.0 puts neighbours on the 3h cut-off often; the root then sits on a jump of rho(h).
+    for (const char* hf : {"h_factor=0.9", "h_factor=1.0", "h_factor=1.1"}) {
+        CAPTURE(hf);
+        const auto r = run_case("shock_tube_test1.yaml", {hf});
+        REQUIRE(r.failure.empty());
+        CHECK(r.density.not_converged == 0);
+        CHECK(r.density.max_iterations_used < 60);
+    }
+}
