@@ -55,8 +55,8 @@ void BM_pair_flux_3d(benchmark::State& st) {
     const int order = static_cast<int>(st.range(2));
     auto ctx = lattice_3d(static_cast<int>(st.range(0)), kind, order);
     ctx.stage_gradients();
-    for (auto _ : st) ctx.stage_pair_flux();
-    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(ctx.pairs.size()));
+    for (auto _ : st) ctx.stage_pair_forces();
+    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(ctx.neighbour_stats.interactions));
     st.SetLabel(std::string(to_string(kind)) + (order == 2 ? "2" : ""));
 }
 

@@ -20,6 +20,6 @@ target_compile_definitions(rsph_engine PUBLIC EIGEN_NO_DEBUG)
 # change with -march.
 target_compile_options(rsph_engine PUBLIC -ffp-contract=off)
 
-add_executable(rsph app/main.cpp)
+add_executable(rsph app/main.cpp app/bench_command.cpp)
 target_link_libraries(rsph PRIVATE rsph_engine CLI11::CLI11 rsph_warnings)
 set_target_properties(rsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -11,6 +11,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include "app/bench_command.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "cases/shock_tube_run.hpp"
 #include "io/params.hpp"
@@ -160,12 +161,25 @@ int main(int argc, char** argv) {
     conv->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
     conv->footer(keys_help());
 
+    rsph::app::BenchOptions bopt;
+    auto* bench = app.add_subcommand("bench", "time the whole step on a generated periodic box; prints one JSON line");
+    bench->add_option("--dim", bopt.dim, "dimension")->check(CLI::Range(1, 3));
+    bench->add_option("--n", bopt.n, "particles (rounded to a whole lattice)")->check(CLI::PositiveNumber);
+    bench->add_option("--scheme", bopt.scheme, "sph, gsph, gsph2 or rsph");
+    bench->add_option("--steps", bopt.steps, "timed steps (after one warm-up step)")->check(CLI::PositiveNumber);
+    bench->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+    bench->add_flag("--jump", bopt.density_jump, "Sod-like density jump at mid-x instead of uniform density");
+
     CLI11_PARSE(app, argc, argv);
 
     const int nthreads = threads > 0 ? threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(nthreads));
     try {
         if (*run) return run_command(case_file, sets, out, nthreads, quiet);
+        if (*bench) {
+            bopt.threads = nthreads;
+            return rsph::app::bench_command(bopt);
+        }
         return converge_command(case_file, sets, out, schemes, levels, mass0, nthreads);
     } catch (const ParamError& e) {
         std::cerr << "rsph: error: " << e.what() << "\n";

@@ -22,13 +22,17 @@ struct Box {
         return false;
     }
 
-    // x_a - x_b, wrapped to the nearest image on periodic axes.
+    // x_a - x_b, wrapped to the nearest image on periodic axes. Positions lie in [lo, hi), so one
+    // shift by L suffices; the branches are mirror images, keeping the result exactly antisymmetric.
     Vec<D> displacement(const Vec<D>& xa, const Vec<D>& xb) const {
         Vec<D> d = xa - xb;
         for (int k = 0; k < D; ++k) {
             if (!periodic[k]) continue;
             const double L = hi[k] - lo[k];
-            d[k] -= L * std::round(d[k] / L);
+            if (d[k] > 0.5 * L)
+                d[k] -= L;
+            else if (d[k] < -0.5 * L)
+                d[k] += L;
         }
         return d;
     }

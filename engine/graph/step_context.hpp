@@ -13,22 +13,21 @@
 #include "kernels/gaussian.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
-#include "neighbours/pair_list.hpp"
+#include "neighbours/neighbour_lists.hpp"
 #include "riemann/sequence.hpp"
 #include "schemes/scheme_config.hpp"
-#include "stages/accumulate.hpp"
 #include "stages/density.hpp"
 #include "stages/gradients.hpp"
 #include "stages/integrate.hpp"
-#include "stages/pair_flux.hpp"
+#include "stages/pair_forces.hpp"
 #include "stages/timestep.hpp"
 
 namespace rsph {
 
-enum class Stage : int { neighbours, density, pairs, timestep, gradients, pair_flux, accumulate, integrate, count };
+enum class Stage : int { neighbours, density, pairs, timestep, gradients, pair_forces, integrate, count };
 
 inline const char* stage_name(Stage s) {
-    static const char* names[] = {"neighbours", "density", "pairs", "timestep", "gradients", "pair_flux", "accumulate", "integrate"};
+    static const char* names[] = {"neighbours", "density", "pairs", "timestep", "gradients", "pair_forces", "integrate"};
     return names[static_cast<int>(s)];
 }
 
@@ -59,9 +58,8 @@ struct StepContext {
 
     // per-step work data
     KdTree<D> tree;
-    NeighbourCandidates candidates;
-    PairList pairs;
-    PairFluxes<D> fluxes;
+    NeighbourCandidates candidates;  // candidates until the pairs stage, interaction lists after it
+    NeighbourStats neighbour_stats;
     DensityDiagnostics density_diag;   // of the last density stage
     DensityDiagnostics density_total;  // summed over the run (max for iterations)
     StageTimers timers;
@@ -92,32 +90,26 @@ struct StepContext {
         });
         prepared = true;
     }
-    // reads x, h, id, candidates; writes pairs
+    // reads x, h, kind, candidates; turns candidates into interaction lists
     void stage_pairs() {
-        timed(Stage::pairs, [&] { build_pair_list<D, Kernel>(parts, box, candidates, pairs); });
+        timed(Stage::pairs, [&] { neighbour_stats = finalise_neighbour_lists<D, Kernel>(parts, box, candidates); });
     }
-    // reads x, v, h, c, pairs; writes dt
+    // reads x, v, h, c, lists; writes dt
     void stage_timestep() {
-        timed(Stage::timestep, [&] { dt = std::min(cfl_time_step(parts, box, pairs, cfl), dt_limit); });
+        timed(Stage::timestep, [&] { dt = std::min(cfl_time_step(parts, box, candidates, cfl), dt_limit); });
     }
-    // reads x, v, m, rho, p, pairs; writes grad_* (GSPH order 2 only)
+    // reads x, v, m, rho, p, lists; writes grad_* (GSPH order 2 only)
     void stage_gradients() {
         if (scheme.kind != SchemeKind::gsph || scheme.gsph.order != 2) return;
-        timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, pairs); });
+        timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, candidates); });
     }
     // One epsilon per step (Sec. 3.2), a pure function of the step number so restarts repeat it.
     double sample_epsilon() const {
         return riemann::sample_epsilon(scheme.rsph.sequence, step + 1, scheme.rsph.seed, scheme.rsph.sample_range);
     }
-    // reads x, v, rho, p, c, h, grad_*, pairs, dt; writes fluxes
-    void stage_pair_flux() {
-        timed(Stage::pair_flux, [&] {
-            evaluate_pair_fluxes<D, Kernel>(parts, box, pairs, scheme, dt, sample_epsilon(), fluxes);
-        });
-    }
-    // reads m, v, pairs, fluxes, dt; writes a, vhalf, dedt
-    void stage_accumulate() {
-        timed(Stage::accumulate, [&] { accumulate_rates(parts, pairs, fluxes, scheme, dt); });
+    // reads x, v, m, rho, p, c, h, id, grad_*, lists, dt; writes a, vhalf, dedt
+    void stage_pair_forces() {
+        timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon()); });
     }
     // reads vhalf, a, dedt; writes x, v, e
     void stage_integrate() {

@@ -1,11 +1,11 @@
 #pragma once
 // One time step as a oneTBB flow graph:
 //
-//   neighbours -> density -> pairs -+-> timestep --+-> pair_flux -> accumulate -> integrate
+//   neighbours -> density -> pairs -+-> timestep --+-> pair_forces -> integrate
 //                                   +-> gradients -+
 //
-// timestep and gradients depend only on the pair list and run side by side; pair_flux waits for
-// both (RSPH samples at the step's dt, GSPH order 2 needs the gradients). Inside each node the
+// timestep and gradients depend only on the interaction lists and run side by side; pair_forces
+// waits for both (RSPH samples at the step's dt, GSPH order 2 needs the gradients). Inside each node the
 // stage runs its own parallel loop. neighbours and density are skipped when the state is already
 // prepared (after an output).
 #include <tbb/flow_graph.h>
@@ -24,18 +24,16 @@ public:
           pairs_(g_, [this](const msg&) { ctx_.stage_pairs(); }),
           timestep_(g_, [this](const msg&) { ctx_.stage_timestep(); }),
           gradients_(g_, [this](const msg&) { ctx_.stage_gradients(); }),
-          pair_flux_(g_, [this](const msg&) { ctx_.stage_pair_flux(); }),
-          accumulate_(g_, [this](const msg&) { ctx_.stage_accumulate(); }),
+          pair_forces_(g_, [this](const msg&) { ctx_.stage_pair_forces(); }),
           integrate_(g_, [this](const msg&) { ctx_.stage_integrate(); }) {
         using tbb::flow::make_edge;
         make_edge(neighbours_, density_);
         make_edge(density_, pairs_);
         make_edge(pairs_, timestep_);
         make_edge(pairs_, gradients_);
-        make_edge(timestep_, pair_flux_);
-        make_edge(gradients_, pair_flux_);
-        make_edge(pair_flux_, accumulate_);
-        make_edge(accumulate_, integrate_);
+        make_edge(timestep_, pair_forces_);
+        make_edge(gradients_, pair_forces_);
+        make_edge(pair_forces_, integrate_);
     }
 
     StepGraph(const StepGraph&) = delete;
@@ -52,7 +50,7 @@ private:
 
     Context& ctx_;
     tbb::flow::graph g_;
-    node neighbours_, density_, pairs_, timestep_, gradients_, pair_flux_, accumulate_, integrate_;
+    node neighbours_, density_, pairs_, timestep_, gradients_, pair_forces_, integrate_;
 };
 
 }  // namespace rsph

@@ -13,7 +13,7 @@
 namespace rsph {
 
 struct NeighbourCandidates {
-    std::vector<std::vector<std::uint32_t>> list;  // sorted ascending, includes the particle itself
+    std::vector<std::vector<std::uint32_t>> list;  // KdTree::radius_query order, includes the particle itself
     std::vector<double> radius;                    // the radius each list was queried with
 };
 

@@ -44,7 +44,8 @@ public:
 
     std::size_t size() const { return cloud_.x ? cloud_.x->size() : 0; }
 
-    // All indices j with |x_j - q| < radius (minimum image on periodic axes), sorted ascending.
+    // All indices j with |x_j - q| < radius (minimum image on periodic axes), in the tree's
+    // (deterministic) traversal order, or sorted ascending where periodic images were searched.
     // `scratch` is reused between calls to avoid allocation.
     void radius_query(const Vec<D>& q, double radius, std::vector<Index>& out,
                       std::vector<std::pair<Index, double>>& scratch) const {
@@ -59,6 +60,7 @@ public:
                 if (d2 < r2) out.push_back(j);
         };
         collect(q);
+        bool imaged = false;
         if (box_.any_periodic()) {
             // Images of the query point across each periodic face the ball crosses (all 3^D - 1
             // combinations of shifts where needed).
@@ -80,11 +82,12 @@ public:
                 Vec<D> image = q;
                 for (int j = 0; j < D; ++j) image[j] += shifts[j][c[j]];
                 collect(image);
+                imaged = true;
             }
+        }
+        if (imaged) {
             std::sort(out.begin(), out.end());
             out.erase(std::unique(out.begin(), out.end()), out.end());
-        } else {
-            std::sort(out.begin(), out.end());
         }
     }
 

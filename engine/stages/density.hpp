@@ -22,7 +22,7 @@ struct DensityParams {
     double h_factor = 0.9;      // h = h_factor (m/rho)^(1/d); see README "Smoothing length"
     double tolerance = 1e-10;   // relative residual of the h-rho relation
     int max_iterations = 60;
-    double search_margin = 1.2;  // candidate radius = margin * support(h)
+    double search_margin = 1.1;  // candidate radius = margin * support(h)
 };
 
 struct DensityDiagnostics {

@@ -5,19 +5,17 @@
 #include "core/box.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
-#include "neighbours/pair_list.hpp"
+#include "neighbours/candidates.hpp"
 
 namespace rsph {
 
 template <int D, class Kernel>
-void primitive_gradients(Particles<D>& parts, const Box<D>& box, const PairList& pairs) {
+void primitive_gradients(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb) {
     parallel_for(parts.size(), [&](std::size_t i) {
         Vec<D> gr = Vec<D>::Zero(), gp = Vec<D>::Zero();
         Mat<D> gv = Mat<D>::Zero();
         if (parts.kind[i] == ParticleKind::fluid) {
-            for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
-                const std::uint32_t pk = pairs.pair_of[k];
-                const std::uint32_t j = pairs.left[pk] == i ? pairs.right[pk] : pairs.left[pk];
+            for (const std::uint32_t j : nb.list[i]) {
                 const Vec<D> dx = box.displacement(parts.x[i], parts.x[j]);
                 const double r = dx.norm();
                 const Vec<D> gw = Kernel::dw_dr(r, parts.h[i]) / r * dx;

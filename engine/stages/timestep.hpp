@@ -13,16 +13,14 @@
 #include "core/box.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
-#include "neighbours/pair_list.hpp"
+#include "neighbours/candidates.hpp"
 
 namespace rsph {
 
 template <int D>
-double signal_speed(const Particles<D>& parts, const Box<D>& box, const PairList& pairs, std::size_t i) {
+double signal_speed(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, std::size_t i) {
     double vsig = 2.0 * parts.c[i];
-    for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
-        const std::uint32_t pk = pairs.pair_of[k];
-        const std::uint32_t j = pairs.left[pk] == i ? pairs.right[pk] : pairs.left[pk];
+    for (const std::uint32_t j : nb.list[i]) {
         const Vec<D> dx = box.displacement(parts.x[i], parts.x[j]);
         const double r = dx.norm();
         const double w = (parts.v[i] - parts.v[j]).dot(dx) / r;
@@ -32,10 +30,10 @@ double signal_speed(const Particles<D>& parts, const Box<D>& box, const PairList
 }
 
 template <int D>
-double cfl_time_step(const Particles<D>& parts, const Box<D>& box, const PairList& pairs, double cfl) {
+double cfl_time_step(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, double cfl) {
     return parallel_min(parts.size(), [&](std::size_t i) {
         if (parts.kind[i] != ParticleKind::fluid) return std::numeric_limits<double>::infinity();
-        return cfl * parts.h[i] / signal_speed(parts, box, pairs, i);
+        return cfl * parts.h[i] / signal_speed(parts, box, nb, i);
     });
 }
 

@@ -19,7 +19,7 @@
 #include "kernels/gaussian.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
-#include "neighbours/pair_list.hpp"
+#include "neighbours/neighbour_lists.hpp"
 
 using namespace rsph;
 
@@ -103,10 +103,10 @@ void check_radius_query(std::uint32_t periodic_mask, std::size_t n, std::uint64_
         if (s % 10 == 7) q[D - 1] = std::nextafter(box.hi[D - 1], box.lo[D - 1]);
         const double radius = 3.0 * h0 * (1.0 + 3.0 * u01(rng)) * 1.2;
         tree.radius_query(q, radius, got, scratch);
+        std::sort(got.begin(), got.end());  // tree order, or sorted where images were searched
         const auto want = brute_radius(box, parts.x, q, radius);
         total += want.size();
         if (got != want) ++mismatches;
-        CHECK(std::is_sorted(got.begin(), got.end()));
     }
     CHECK(mismatches == 0);
     CHECK(total > nq);  // the queries found something
@@ -152,51 +152,37 @@ void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t s
         std::size_t bad_lists = 0;
         for (std::size_t i = 0; i < n; ++i) {
             CHECK(cand.radius[i] == GaussianKernel<D>::support(parts.h[i]) * margin);
-            const auto& l = cand.list[i];
-            if (!std::is_sorted(l.begin(), l.end()) || !std::binary_search(l.begin(), l.end(), i)) ++bad_lists;
+            auto l = cand.list[i];
+            std::sort(l.begin(), l.end());
+            if (std::adjacent_find(l.begin(), l.end()) != l.end() || !std::binary_search(l.begin(), l.end(), i))
+                ++bad_lists;
         }
         CHECK(bad_lists == 0);
 
-        PairList pairs;
-        build_pair_list<D, GaussianKernel<D>>(parts, box, cand, pairs);
-        const std::size_t np = pairs.size();
-        REQUIRE(pairs.right.size() == np);
-
-        // the same set, each pair once, oriented by id, never two boundary particles
+        const NeighbourStats st = finalise_neighbour_lists<D, GaussianKernel<D>>(parts, box, cand);
+        // Every pair appears in both lists, once, never with itself, never two boundary particles:
+        // the set of (min, max) keys from all lists is the brute-force set, each key exactly twice.
         std::vector<std::uint64_t> got;
-        got.reserve(np);
-        std::size_t bad_orientation = 0, self_pairs = 0, boundary_pairs = 0;
-        for (std::size_t k = 0; k < np; ++k) {
-            const std::uint32_t l = pairs.left[k], r = pairs.right[k];
-            if (l == r) ++self_pairs;
-            if (!(parts.id[l] < parts.id[r])) ++bad_orientation;
-            if (parts.kind[l] == ParticleKind::boundary && parts.kind[r] == ParticleKind::boundary) ++boundary_pairs;
-            got.push_back(pair_key(l, r));
-        }
-        std::sort(got.begin(), got.end());
-        CHECK(self_pairs == 0);
-        CHECK(bad_orientation == 0);
-        CHECK(boundary_pairs == 0);
-        CHECK(std::adjacent_find(got.begin(), got.end()) == got.end());  // no pair twice
-        CHECK(got == want);
-
-        // CSR: per particle, exactly its pairs, in ascending pair index
-        REQUIRE(pairs.offset.size() == n + 1);
-        REQUIRE(pairs.pair_of.size() == 2 * np);
-        CHECK(pairs.offset[0] == 0);
-        CHECK(pairs.offset[n] == 2 * np);
-        std::vector<std::vector<std::uint32_t>> expected(n);
-        for (std::size_t k = 0; k < np; ++k) {
-            expected[pairs.left[k]].push_back(static_cast<std::uint32_t>(k));
-            expected[pairs.right[k]].push_back(static_cast<std::uint32_t>(k));
-        }
-        std::size_t bad_csr = 0;
+        std::size_t self_entries = 0, boundary_pairs = 0, duplicates = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            const std::vector<std::uint32_t> slice(pairs.pair_of.begin() + pairs.offset[i],
-                                                   pairs.pair_of.begin() + pairs.offset[i + 1]);
-            if (slice != expected[i]) ++bad_csr;  // expected[i] is ascending by construction
+            auto l = cand.list[i];
+            std::sort(l.begin(), l.end());
+            if (std::adjacent_find(l.begin(), l.end()) != l.end()) ++duplicates;
+            for (std::uint32_t j : l) {
+                if (j == i) ++self_entries;
+                if (parts.kind[i] == ParticleKind::boundary && parts.kind[j] == ParticleKind::boundary) ++boundary_pairs;
+                got.push_back(pair_key(static_cast<std::uint32_t>(i), j));
+            }
         }
-        CHECK(bad_csr == 0);
+        CHECK(st.interactions == got.size());
+        std::sort(got.begin(), got.end());
+        CHECK(self_entries == 0);
+        CHECK(boundary_pairs == 0);
+        CHECK(duplicates == 0);
+        std::vector<std::uint64_t> twice;
+        for (auto k : want) twice.insert(twice.end(), {k, k});
+        CHECK(got == twice);
+        if (margin == 1.0) CHECK(st.extras > 0);  // variable h: some partners only reach from their side
     }
 }
 
@@ -217,7 +203,7 @@ TEST_CASE("neighbours: kd-tree radius query equals brute force") {
     }
 }
 
-TEST_CASE("neighbours: pair list equals brute force, oriented by id, with its CSR index") {
+TEST_CASE("neighbours: interaction lists equal brute force, each pair in both lists once") {
     for (std::uint32_t mask : {0u, 1u}) {
         CAPTURE(mask);
         check_pair_list<1>(mask, 3000, 41 + mask);
@@ -239,18 +225,15 @@ TEST_CASE("neighbours: empty and single-particle sets") {
     tree.build(parts.x, box);
     NeighbourCandidates cand;
     query_candidates<2, GaussianKernel<2>>(tree, parts, 1.2, cand);
-    PairList pairs;
-    build_pair_list<2, GaussianKernel<2>>(parts, box, cand, pairs);
-    CHECK(pairs.size() == 0);
-    CHECK(pairs.offset.size() == 1);
+    CHECK(finalise_neighbour_lists<2, GaussianKernel<2>>(parts, box, cand).interactions == 0);
 
     parts.append(Vec<2>(0.1, 0.9), Vec<2>::Zero(), 1.0, 1.0, 1.0, 1.0, 0.05, 0, ParticleKind::fluid);
     tree.build(parts.x, box);
     query_candidates<2, GaussianKernel<2>>(tree, parts, 1.2, cand);
     REQUIRE(cand.list.size() == 1);
     CHECK(cand.list[0] == std::vector<std::uint32_t>{0});  // itself, once, despite the periodic images
-    build_pair_list<2, GaussianKernel<2>>(parts, box, cand, pairs);
-    CHECK(pairs.size() == 0);
+    CHECK(finalise_neighbour_lists<2, GaussianKernel<2>>(parts, box, cand).interactions == 0);
+    CHECK(cand.list[0].empty());
 }
 
 TEST_CASE("box: minimum-image displacement is bitwise antisymmetric") {

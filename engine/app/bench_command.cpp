@@ -1,0 +1,89 @@
+#include "app/bench_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <sys/resource.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/lattice_box.hpp"
+#include "graph/step_graph.hpp"
+
+namespace rsph::app {
+
+namespace {
+
+double peak_rss_bytes() {
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    return static_cast<double>(ru.ru_maxrss) * 1024.0;  // Linux reports KiB
+}
+
+template <int D>
+int bench_dim(const BenchOptions& opt) {
+    StepContext<D> ctx;
+    if (opt.scheme == "sph") {
+        ctx.scheme.kind = SchemeKind::sph;
+        ctx.scheme.integrator = Integrator::euler;
+    } else if (opt.scheme == "gsph" || opt.scheme == "gsph2") {
+        ctx.scheme.kind = SchemeKind::gsph;
+        ctx.scheme.gsph.order = opt.scheme == "gsph2" ? 2 : 1;
+    } else if (opt.scheme == "rsph") {
+        ctx.scheme.kind = SchemeKind::rsph;
+    } else {
+        throw std::invalid_argument("--scheme: unknown scheme '" + opt.scheme + "' (sph, gsph, gsph2, rsph)");
+    }
+    LatticeBox box;
+    box.n = std::max(2, static_cast<int>(std::lround(std::pow(static_cast<double>(opt.n), 1.0 / D))));
+    box.density_jump = opt.density_jump;
+    make_lattice_box<D>(box, ctx);
+
+    StepGraph<StepContext<D>> graph(ctx);
+    ctx.dt_limit = 1e30;
+    graph.run_step();  // warm-up: first tree, allocations
+    ctx.timers = {};
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int s = 0; s < opt.steps; ++s) {
+        ctx.dt_limit = 1e30;
+        graph.run_step();
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double n = static_cast<double>(ctx.parts.size());
+    const double neighbours = static_cast<double>(ctx.neighbour_stats.interactions) / n;
+    const double ups = n * opt.steps / wall;
+    nlohmann::json j;
+    j["dim"] = D;
+    j["scheme"] = opt.scheme;
+    j["density_jump"] = opt.density_jump;
+    j["particles"] = ctx.parts.size();
+    j["mean_neighbours"] = neighbours;
+    j["steps"] = opt.steps;
+    j["threads"] = opt.threads;
+    j["wall_seconds_per_step"] = wall / opt.steps;
+    j["particle_updates_per_second"] = ups;
+    j["neighbour_interactions_per_second_per_core"] = ups * neighbours / opt.threads;
+    j["peak_rss_bytes"] = peak_rss_bytes();
+    j["peak_rss_bytes_per_particle"] = peak_rss_bytes() / n;
+    nlohmann::json stages;
+    for (int s = 0; s < static_cast<int>(Stage::count); ++s)
+        stages[stage_name(static_cast<Stage>(s))] = ctx.timers.seconds[s] / opt.steps;
+    j["stage_seconds_per_step"] = stages;
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+}
+
+}  // namespace
+
+int bench_command(const BenchOptions& opt) {
+    switch (opt.dim) {
+        case 1: return bench_dim<1>(opt);
+        case 2: return bench_dim<2>(opt);
+        case 3: return bench_dim<3>(opt);
+    }
+    throw std::invalid_argument("--dim must be 1, 2 or 3");
+}
+
+}  // namespace rsph::app

@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+
+namespace rsph::app {
+
+struct BenchOptions {
+    int dim = 3;
+    long n = 100000;  // total particles (rounded to a whole lattice)
+    std::string scheme = "rsph";  // sph | gsph | gsph2 | rsph
+    int steps = 10;
+    int threads = 0;
+    bool density_jump = false;
+};
+
+// The whole step on a generated periodic box; prints one JSON line. Returns the exit code.
+int bench_command(const BenchOptions& opt);
+
+}  // namespace rsph::app
