@@ -60,6 +60,7 @@ struct StepContext {
     KdTree<D> tree;
     NeighbourCandidates candidates;  // candidates until the pairs stage, interaction lists after it
     NeighbourStats neighbour_stats;
+    std::vector<double> vsig;  // per-particle signal speed, from the pairs stage
     DensityDiagnostics density_diag;   // of the last density stage
     DensityDiagnostics density_total;  // summed over the run (max for iterations)
     StageTimers timers;
@@ -86,17 +87,21 @@ struct StepContext {
             density_diag = summation_density<D, Kernel>(parts, box, tree, candidates, density, eos);
             density_total.requeried += density_diag.requeried;
             density_total.not_converged += density_diag.not_converged;
+            density_total.evaluations += density_diag.evaluations;
             density_total.max_iterations_used = std::max(density_total.max_iterations_used, density_diag.max_iterations_used);
         });
         prepared = true;
     }
-    // reads x, h, kind, candidates; turns candidates into interaction lists
+    // reads x, v, h, c, kind, candidates; turns candidates into interaction lists, writes vsig
     void stage_pairs() {
-        timed(Stage::pairs, [&] { neighbour_stats = finalise_neighbour_lists<D, Kernel>(parts, box, candidates); });
+        timed(Stage::pairs, [&] {
+            reset_signal_speeds(parts, vsig);
+            neighbour_stats = finalise_neighbour_lists<D, Kernel>(parts, box, candidates, SignalSpeedVisitor<D>{parts, vsig});
+        });
     }
-    // reads x, v, h, c, lists; writes dt
+    // reads h, vsig; writes dt
     void stage_timestep() {
-        timed(Stage::timestep, [&] { dt = std::min(cfl_time_step(parts, box, candidates, cfl), dt_limit); });
+        timed(Stage::timestep, [&] { dt = std::min(cfl_time_step(parts, vsig, cfl), dt_limit); });
     }
     // reads x, v, m, rho, p, lists; writes grad_* (GSPH order 2 only)
     void stage_gradients() {

@@ -50,6 +50,17 @@ struct GaussianKernel {
         return -2.0 * q / h * norm() / hpow(h) * std::exp(-q * q);
     }
 
+    // w and d w / d h at fixed r together (one exp), for the Newton iteration on h.
+    static void w_and_dw_dh(double r, double h, double& w_out, double& dwdh_out) {
+        const double q = r / h;
+        if (q > support_factor) {
+            w_out = dwdh_out = 0.0;
+            return;
+        }
+        w_out = norm() / hpow(h) * std::exp(-q * q);
+        dwdh_out = w_out * (2.0 * q * q - D) / h;
+    }
+
     // d w / d h at fixed r, for the Newton iteration on h.
     static double dw_dh(double r, double h) {
         const double q = r / h;

@@ -26,8 +26,16 @@ struct NeighbourStats {
     std::size_t extras = 0;        // entries found only from the partner's side
 };
 
-template <int D, class Kernel>
-NeighbourStats finalise_neighbour_lists(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand) {
+// `visit(a, b, dx_ab, r)` is called for every entry of a's final list, from the task that owns a,
+// so a stage that needs each pair's geometry once (the signal speed) can ride on this pass.
+struct NoVisit {
+    template <class... T>
+    void operator()(const T&...) const {}
+};
+
+template <int D, class Kernel, class Visit = NoVisit>
+NeighbourStats finalise_neighbour_lists(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
+                                        Visit&& visit = {}) {
     const std::size_t n = parts.size();
     auto both_boundary = [&](std::size_t a, std::size_t b) {
         return parts.kind[a] == ParticleKind::boundary && parts.kind[b] == ParticleKind::boundary;
@@ -57,12 +65,21 @@ NeighbourStats finalise_neighbour_lists(const Particles<D>& parts, const Box<D>&
         std::size_t k = 0;
         for (std::uint32_t b : l) {
             if (b == a || both_boundary(a, b)) continue;
-            const double r = box.displacement(parts.x[a], parts.x[b]).norm();
-            if (r < Kernel::support(std::max(parts.h[a], parts.h[b]))) l[k++] = b;
+            const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
+            const double r = dx.norm();
+            if (r < Kernel::support(std::max(parts.h[a], parts.h[b]))) {
+                l[k++] = b;
+                visit(a, b, dx, r);
+            }
         }
         l.resize(k);
         auto first = std::lower_bound(extras.begin(), extras.end(), std::make_pair(static_cast<std::uint32_t>(a), 0u));
-        for (; first != extras.end() && first->first == a; ++first) l.push_back(first->second);
+        for (; first != extras.end() && first->first == a; ++first) {
+            const std::uint32_t b = first->second;
+            l.push_back(b);
+            const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
+            visit(a, b, dx, dx.norm());
+        }
     });
 
     NeighbourStats st;

@@ -29,6 +29,7 @@ struct DensityDiagnostics {
     std::size_t requeried = 0;      // particles whose h outgrew their candidate radius
     std::size_t not_converged = 0;  // particles that hit max_iterations
     int max_iterations_used = 0;
+    std::size_t evaluations = 0;    // density sums evaluated, all particles
 };
 
 template <int D>
@@ -81,8 +82,10 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
                 rho = 0.0;
                 for (std::size_t k = 0; k < r.size(); ++k) {
                     const double mb = parts.m[cand.list[a][k]];
-                    rho += mb * Kernel::w(r[k], h);
-                    drho_dh += mb * Kernel::dw_dh(r[k], h);
+                    double w, dwdh;
+                    Kernel::w_and_dw_dh(r[k], h, w, dwdh);
+                    rho += mb * w;
+                    drho_dh += mb * dwdh;
                 }
                 h_of_rho = h;
                 const double target = ma * hf_d / std::pow(h, D);  // density the current h asks for
@@ -123,6 +126,7 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
         diag.requeried += requeried[a];
         diag.not_converged += failed[a];
         diag.max_iterations_used = std::max(diag.max_iterations_used, iterations[a]);
+        diag.evaluations += static_cast<std::size_t>(iterations[a]) + 1;
     }
     return diag;
 }

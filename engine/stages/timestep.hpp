@@ -9,31 +9,42 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
-#include "core/box.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
-#include "neighbours/candidates.hpp"
 
 namespace rsph {
 
+// Signal speed of the pair as seen from a (symmetric in a and b).
 template <int D>
-double signal_speed(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, std::size_t i) {
-    double vsig = 2.0 * parts.c[i];
-    for (const std::uint32_t j : nb.list[i]) {
-        const Vec<D> dx = box.displacement(parts.x[i], parts.x[j]);
-        const double r = dx.norm();
-        const double w = (parts.v[i] - parts.v[j]).dot(dx) / r;
-        vsig = std::max(vsig, parts.c[i] + parts.c[j] + 3.0 * std::max(0.0, -w));
+double pair_signal_speed(const Particles<D>& parts, std::size_t a, std::size_t b, const Vec<D>& dx, double r) {
+    const double w = (parts.v[a] - parts.v[b]).dot(dx) / r;
+    return parts.c[a] + parts.c[b] + 3.0 * std::max(0.0, -w);
+}
+
+// Collects vsig_a = max(2 c_a, max_b vsig_ab) while the interaction lists are built (one pass over
+// the pairs' geometry instead of two).
+template <int D>
+struct SignalSpeedVisitor {
+    const Particles<D>& parts;
+    std::vector<double>& vsig;
+    void operator()(std::size_t a, std::size_t b, const Vec<D>& dx, double r) const {
+        vsig[a] = std::max(vsig[a], pair_signal_speed(parts, a, b, dx, r));
     }
-    return vsig;
+};
+
+template <int D>
+void reset_signal_speeds(const Particles<D>& parts, std::vector<double>& vsig) {
+    vsig.resize(parts.size());
+    parallel_for(parts.size(), [&](std::size_t i) { vsig[i] = 2.0 * parts.c[i]; });
 }
 
 template <int D>
-double cfl_time_step(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, double cfl) {
+double cfl_time_step(const Particles<D>& parts, const std::vector<double>& vsig, double cfl) {
     return parallel_min(parts.size(), [&](std::size_t i) {
         if (parts.kind[i] != ParticleKind::fluid) return std::numeric_limits<double>::infinity();
-        return cfl * parts.h[i] / signal_speed(parts, box, nb, i);
+        return cfl * parts.h[i] / vsig[i];
     });
 }
 
