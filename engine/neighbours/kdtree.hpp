@@ -25,6 +25,22 @@ struct PositionCloud {
     bool kdtree_get_bbox(BBox&) const { return false; }
 };
 
+// nanoflann result set that appends indices straight to the output (no (index, distance) copy).
+template <class Index>
+struct IndexCollector {
+    double radius2;
+    std::vector<Index>& out;
+
+    void init() {}
+    std::size_t size() const { return out.size(); }
+    bool full() const { return true; }
+    bool addPoint(double d2, Index i) {
+        if (d2 < radius2) out.push_back(i);
+        return true;
+    }
+    double worstDist() const { return radius2; }
+};
+
 template <int D>
 class KdTree {
 public:
@@ -51,13 +67,12 @@ public:
                       std::vector<std::pair<Index, double>>& scratch) const {
         out.clear();
         if (size() == 0) return;
+        (void)scratch;
         const double r2 = radius * radius;
         const nanoflann::SearchParams params(32, 0.0f, false);
         auto collect = [&](const Vec<D>& centre) {
-            scratch.clear();
-            tree_->radiusSearch(centre.data(), r2, scratch, params);
-            for (const auto& [j, d2] : scratch)
-                if (d2 < r2) out.push_back(j);
+            IndexCollector<Index> rs{r2, out};
+            tree_->radiusSearchCustomCallback(centre.data(), rs, params);
         };
         collect(q);
         bool imaged = false;

@@ -46,6 +46,7 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
     std::vector<int> iterations(n, 0);
     const double hf_d = std::pow(prm.h_factor, D);
     constexpr double bracket_tolerance = 1e-13;
+    const double taylor_step = 0.1 * std::sqrt(prm.tolerance);
 
     parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
         std::vector<std::pair<std::uint32_t, double>> scratch;
@@ -108,6 +109,20 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
                 }
                 const double dg = drho_dh + D * target / h;
                 double h_new = dg > 0.0 ? h - g / dg : h_from_density<D>(ma, rho, prm.h_factor);
+                // A Newton step this small leaves a residual of order (dh/h)^2 << tolerance: take it
+                // with the linearised density instead of one more sum, unless a neighbour crosses
+                // the kernel's cut-off on the way (rho jumps there).
+                if (dg > 0.0 && std::abs(h_new - h) <= taylor_step * h) {
+                    const double r_lo = Kernel::support(std::min(h, h_new)), r_hi = Kernel::support(std::max(h, h_new));
+                    bool crosses = false;
+                    for (const double rk : r) crosses = crosses || (rk >= r_lo && rk <= r_hi);
+                    if (!crosses) {
+                        rho += drho_dh * (h_new - h);
+                        h_of_rho = h_new;
+                        converged = true;
+                        break;
+                    }
+                }
                 h_new = std::clamp(h_new, 0.7 * h, 1.3 * h);  // safeguard: bounded steps
                 if (!(h_new > lo && h_new < hi)) h_new = std::isfinite(hi) ? 0.5 * (lo + hi) : h_new;
                 h = h_new;
