@@ -1,102 +1,144 @@
-// Micro-benchmarks of the step's stages: a 3D perturbed lattice at uniform density (10^4
-// particles by default) and the 1D Test 1 tube. Items/s counters: particles or pairs per second.
+// Micro-benchmarks of the step's stages (Google Benchmark) on generated 3D periodic boxes of
+// ~10^4, 10^5 and 10^6 particles (jittered lattice at uniform density, or a Sod-like density
+// jump), and full runs of the six Table 1 cases. Counters: items/s = particles/s for per-particle
+// stages, interactions/s (partner entries, 2 per pair) for the pair stages, steps/s for Table 1.
+//
+//   build/bench/rsph_bench                                  all of it (the 10^6 cases take minutes)
+//   build/bench/rsph_bench --benchmark_filter='/22/'        the 10^4 boxes only
 #include <benchmark/benchmark.h>
 
-#include <random>
+#include <string>
 
-#include "cases/shock_tube.hpp"
-#include "graph/step_context.hpp"
+#include "cases/lattice_box.hpp"
+#include "cases/shock_tube_case.hpp"
+#include "cases/shock_tube_run.hpp"
 #include "graph/step_graph.hpp"
+#include "io/params.hpp"
 
 namespace {
 
 using namespace rsph;
 
-// n^3 particles on a unit-spacing lattice, jittered by 10% of the spacing, in a periodic box.
-StepContext<3> lattice_3d(int n, SchemeKind kind, int order = 1) {
+// args: side (22, 46, 100 -> 1.06e4, 9.7e4, 1e6 particles), density jump (0/1)
+StepContext<3> box_3d(const benchmark::State& st, SchemeKind kind = SchemeKind::rsph, int order = 1) {
     StepContext<3> ctx;
-    ctx.box.lo.setZero();
-    ctx.box.hi = Vec<3>::Constant(n);
-    ctx.box.periodic = {true, true, true};
     ctx.scheme.kind = kind;
     ctx.scheme.gsph.order = order;
     ctx.scheme.integrator = kind == SchemeKind::sph ? Integrator::euler : Integrator::time_centred;
-    std::mt19937_64 rng(42);
-    std::uniform_real_distribution<double> jitter(-0.1, 0.1);
-    std::uint64_t id = 0;
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-            for (int k = 0; k < n; ++k) {
-                Vec<3> x(i + 0.5 + jitter(rng), j + 0.5 + jitter(rng), k + 0.5 + jitter(rng));
-                ctx.parts.append(x, Vec<3>(jitter(rng), jitter(rng), jitter(rng)), 1.0, 1.0, 1.0, 2.5,
-                                 ctx.density.h_factor, id++, ParticleKind::fluid);
-            }
+    LatticeBox b;
+    b.n = static_cast<int>(st.range(0));
+    b.density_jump = st.range(1) != 0;
+    make_lattice_box<3>(b, ctx);
     ctx.dt_limit = 1e30;
     ctx.prepare();
     ctx.stage_pairs();
     ctx.stage_timestep();
+    ctx.stage_gradients();
     return ctx;
 }
 
-void BM_neighbours_3d(benchmark::State& st) {
-    auto ctx = lattice_3d(static_cast<int>(st.range(0)), SchemeKind::rsph);
-    for (auto _ : st) ctx.stage_neighbours();
-    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(ctx.parts.size()));
+std::int64_t particles(const StepContext<3>& c) { return static_cast<std::int64_t>(c.parts.size()); }
+std::int64_t interactions(const StepContext<3>& c) { return static_cast<std::int64_t>(c.neighbour_stats.interactions); }
+
+void BM_kdtree_build(benchmark::State& st) {
+    auto ctx = box_3d(st);
+    for (auto _ : st) ctx.tree.build(ctx.parts.x, ctx.box);
+    st.SetItemsProcessed(st.iterations() * particles(ctx));
 }
 
-void BM_density_3d(benchmark::State& st) {
-    auto ctx = lattice_3d(static_cast<int>(st.range(0)), SchemeKind::rsph);
-    for (auto _ : st) ctx.stage_density();
-    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(ctx.parts.size()));
+void BM_neighbour_query(benchmark::State& st) {  // tree build + candidate query; items = candidates found
+    auto ctx = box_3d(st);
+    std::int64_t found = 0;
+    for (auto _ : st) {
+        ctx.stage_neighbours();
+        found = 0;
+        for (const auto& l : ctx.candidates.list) found += static_cast<std::int64_t>(l.size());
+    }
+    st.SetItemsProcessed(st.iterations() * found);
 }
 
-void BM_pair_flux_3d(benchmark::State& st) {
-    const auto kind = static_cast<SchemeKind>(st.range(1));
-    const int order = static_cast<int>(st.range(2));
-    auto ctx = lattice_3d(static_cast<int>(st.range(0)), kind, order);
-    ctx.stage_gradients();
+void BM_density(benchmark::State& st) {  // summation density with the h iteration, from a fresh query
+    auto ctx = box_3d(st);
+    for (auto _ : st) {
+        st.PauseTiming();
+        ctx.stage_neighbours();
+        st.ResumeTiming();
+        ctx.stage_density();
+    }
+    st.SetItemsProcessed(st.iterations() * particles(ctx));
+}
+
+void BM_interaction_lists(benchmark::State& st) {
+    auto ctx = box_3d(st);
+    for (auto _ : st) {
+        st.PauseTiming();
+        ctx.stage_neighbours();
+        ctx.stage_density();
+        st.ResumeTiming();
+        ctx.stage_pairs();
+    }
+    st.SetItemsProcessed(st.iterations() * interactions(ctx));
+}
+
+template <SchemeKind K, int Order>
+void BM_pair_forces(benchmark::State& st) {
+    auto ctx = box_3d(st, K, Order);
     for (auto _ : st) ctx.stage_pair_forces();
-    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(ctx.neighbour_stats.interactions));
-    st.SetLabel(std::string(to_string(kind)) + (order == 2 ? "2" : ""));
+    st.SetItemsProcessed(st.iterations() * interactions(ctx));
 }
 
-void BM_step_3d(benchmark::State& st) {
-    auto ctx = lattice_3d(static_cast<int>(st.range(0)), static_cast<SchemeKind>(st.range(1)));
+void BM_integrate(benchmark::State& st) {
+    auto ctx = box_3d(st);
+    ctx.stage_pair_forces();
+    ctx.dt = 0.0;  // a zero step keeps the box as it is
+    for (auto _ : st) integrate(ctx.parts, ctx.box, ctx.dt);
+    st.SetItemsProcessed(st.iterations() * particles(ctx));
+}
+
+template <SchemeKind K, int Order>
+void BM_step(benchmark::State& st) {
+    auto ctx = box_3d(st, K, Order);
     StepGraph<StepContext<3>> graph(ctx);
+    ctx.dt_limit = 1e30;
+    graph.run_step();  // box_3d left the state prepared; from here on every step is a full one
     for (auto _ : st) {
         ctx.dt_limit = 1e30;
         graph.run_step();
     }
-    st.SetItemsProcessed(st.iterations() * static_cast<std::int64_t>(ctx.parts.size()));
+    st.SetItemsProcessed(st.iterations() * particles(ctx));  // particle-updates/s
+    st.counters["neighbours"] = static_cast<double>(interactions(ctx)) / static_cast<double>(particles(ctx));
 }
 
-void BM_step_test1(benchmark::State& st) {
-    StepContext<1> ctx;
-    ShockTubeSetup s;
-    s.left = {1.0, 0.0, 1.0};
-    s.right = {0.25, 0.0, 0.1795};
-    s.x_min = -0.4;
-    s.x_max = 0.4;
-    s.mass = 0.003;
-    ctx.parts = make_shock_tube(s, GaussianKernel<1>::support_factor, ctx.box);
-    StepGraph<StepContext<1>> graph(ctx);
-    for (auto _ : st) {
-        ctx.dt_limit = 1e-4;
-        graph.run_step();
-    }
-    st.SetItemsProcessed(st.iterations());  // steps/s
+void BM_table1(benchmark::State& st) {  // a whole run of Table 1 case N with RSPH, no output
+    const std::string file = std::string(RSPH_SOURCE_DIR) + "/cases/shock_tube_test" + std::to_string(st.range(0)) + ".yaml";
+    const auto params = io::load_params(file, {}, [](const std::string&, const std::string&) -> const io::Schema& {
+        return shock_tube_schema();
+    });
+    std::uint64_t steps = 0;
+    for (auto _ : st) steps += run_shock_tube(params, ShockTubeOptions{}).steps;
+    st.SetItemsProcessed(static_cast<std::int64_t>(steps));  // steps/s
 }
 
-const auto sph = static_cast<long>(SchemeKind::sph), gsph = static_cast<long>(SchemeKind::gsph),
-           rsph_ = static_cast<long>(SchemeKind::rsph);
+void sizes(benchmark::internal::Benchmark* b) {
+    for (long side : {22, 46, 100})
+        for (long jump : {0, 1}) b->Args({side, jump});
+    b->ArgNames({"side", "jump"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
 
-BENCHMARK(BM_neighbours_3d)->Arg(22)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_density_3d)->Arg(22)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_pair_flux_3d)
-    ->Args({22, sph, 1})->Args({22, gsph, 1})->Args({22, gsph, 2})->Args({22, rsph_, 1})
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_step_3d)->Args({22, rsph_})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_step_test1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_kdtree_build)->Apply(sizes);
+BENCHMARK(BM_neighbour_query)->Apply(sizes);
+BENCHMARK(BM_density)->Apply(sizes);
+BENCHMARK(BM_interaction_lists)->Apply(sizes);
+BENCHMARK(BM_pair_forces<SchemeKind::sph, 1>)->Apply(sizes);
+BENCHMARK(BM_pair_forces<SchemeKind::gsph, 1>)->Apply(sizes);
+BENCHMARK(BM_pair_forces<SchemeKind::gsph, 2>)->Apply(sizes);
+BENCHMARK(BM_pair_forces<SchemeKind::rsph, 1>)->Apply(sizes);
+BENCHMARK(BM_integrate)->Apply(sizes);
+BENCHMARK(BM_step<SchemeKind::sph, 1>)->Apply(sizes);
+BENCHMARK(BM_step<SchemeKind::gsph, 1>)->Apply(sizes);
+BENCHMARK(BM_step<SchemeKind::gsph, 2>)->Apply(sizes);
+BENCHMARK(BM_step<SchemeKind::rsph, 1>)->Apply(sizes);
+BENCHMARK(BM_table1)->DenseRange(1, 6)->ArgName("test")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
