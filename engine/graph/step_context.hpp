@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/box.hpp"
+#include "core/spatial_sort.hpp"
 #include "core/eos.hpp"
 #include "core/particles.hpp"
 #include "kernels/gaussian.hpp"
@@ -47,6 +48,7 @@ struct StepContext {
     SchemeConfig scheme;
     DensityParams density;
     double cfl = 0.3;
+    std::uint64_t sort_interval = 16;  // steps between spatial sorts (0: never)
 
     // state
     Particles<D> parts;
@@ -74,9 +76,14 @@ struct StepContext {
         timers.calls[static_cast<int>(s)] += 1;
     }
 
-    // reads x, h; writes tree, candidates
+    // reads x, h; writes tree, candidates (and, every sort_interval steps, the particle order)
     void stage_neighbours() {
         timed(Stage::neighbours, [&] {
+            if (sort_interval && step % sort_interval == 0) {
+                double hsum = 0.0;
+                for (double hi : parts.h) hsum += hi;
+                spatial_sort(parts, Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, parts.size()))));
+            }
             tree.build(parts.x, box);
             query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
         });

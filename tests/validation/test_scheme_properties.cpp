@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <random>
 
@@ -104,13 +105,17 @@ TEST_CASE("Galilean invariance: a uniform boost only translates the solution") {
         REQUIRE(b.failure.empty());
         REQUIRE(a.steps == b.steps);
         REQUIRE(a.final_state.size() == b.final_state.size());
+        // particles are matched by id: the spatial sort may order the two runs differently
+        std::map<std::uint64_t, std::size_t> where;
+        for (std::size_t j = 0; j < b.final_state.size(); ++j) where[b.final_state.id[j]] = j;
         double dx = 0, dv = 0, drho = 0, de = 0;
         for (std::size_t i = 0; i < a.final_state.size(); ++i) {
             if (a.final_state.kind[i] != rsph::ParticleKind::fluid) continue;
-            dx = std::max(dx, std::abs(b.final_state.x[i][0] - U * b.time - a.final_state.x[i][0]));
-            dv = std::max(dv, std::abs(b.final_state.v[i][0] - U - a.final_state.v[i][0]));
-            drho = std::max(drho, std::abs(b.final_state.rho[i] - a.final_state.rho[i]));
-            de = std::max(de, std::abs(b.final_state.e[i] - a.final_state.e[i]));
+            const std::size_t j = where.at(a.final_state.id[i]);
+            dx = std::max(dx, std::abs(b.final_state.x[j][0] - U * b.time - a.final_state.x[i][0]));
+            dv = std::max(dv, std::abs(b.final_state.v[j][0] - U - a.final_state.v[i][0]));
+            drho = std::max(drho, std::abs(b.final_state.rho[j] - a.final_state.rho[i]));
+            de = std::max(de, std::abs(b.final_state.e[j] - a.final_state.e[i]));
         }
         MESSAGE(join(sets) << "max deviations x " << dx << " v " << dv << " rho " << drho << " e " << de);
         CHECK(dx < 1e-9);
