@@ -9,6 +9,9 @@ add_library(rsph_engine STATIC
   cases/shock_tube.cpp
   cases/shock_tube_case.cpp
   cases/shock_tube_run.cpp
+  cases/free_jet.cpp
+  cases/free_jet_case.cpp
+  cases/free_jet_run.cpp
 )
 target_include_directories(rsph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rsph_engine SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

@@ -12,6 +12,8 @@
 #include <tbb/info.h>
 
 #include "app/bench_command.hpp"
+#include "cases/free_jet_case.hpp"
+#include "cases/free_jet_run.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "cases/shock_tube_run.hpp"
 #include "io/params.hpp"
@@ -24,11 +26,13 @@ using rsph::io::ParamError;
 
 const rsph::io::Schema& schema_for(const std::string& name, const std::string& source) {
     if (name == "shock_tube") return rsph::shock_tube_schema();
-    throw ParamError(source + ": key 'case': unknown case '" + name + "' (known: shock_tube)");
+    if (name == "free_jet") return rsph::free_jet_schema();
+    throw ParamError(source + ": key 'case': unknown case '" + name + "' (known: shock_tube, free_jet)");
 }
 
 std::string keys_help() {
-    return "\n" + rsph::io::describe_schema(rsph::shock_tube_schema());
+    return "\n" + rsph::io::describe_schema(rsph::shock_tube_schema()) + "\n" +
+           rsph::io::describe_schema(rsph::free_jet_schema());
 }
 
 fs::path default_out(const fs::path& case_file) { return fs::path("out") / case_file.stem(); }
@@ -36,6 +40,25 @@ fs::path default_out(const fs::path& case_file) { return fs::path("out") / case_
 int run_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out, int threads, bool quiet) {
     const auto params = rsph::io::load_params(case_file, sets, schema_for);
     if (out.empty()) out = default_out(case_file);
+    if (params.string("case") == "free_jet") {
+        rsph::FreeJetOptions jopt;
+        jopt.out = out;
+        jopt.threads = threads;
+        jopt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
+        const auto r = rsph::run_free_jet(params, jopt);
+        if (!r.failure.empty()) {
+            std::cerr << "rsph: error: " << case_file.string() << ": " << r.failure
+                      << "\nrsph: the last good snapshot is kept in " << out.string() << "\n";
+            return 3;
+        }
+        std::printf("%s: %s, %llu steps to t = %g s in %.1f s (%.3g particle-updates/s), %zu particles at the end\n",
+                    case_file.string().c_str(), params.string("scheme").c_str(),
+                    static_cast<unsigned long long>(r.steps), r.time, r.wall_seconds, r.updates_per_second,
+                    r.final_state.size());
+        std::printf("%10s %14s %22s\n", "t [s]", "jet front [m]", "momentum estimate [m]");
+        for (const auto& f : r.front) std::printf("%10.4g %14.4g %22.4g\n", f.time, f.front, f.estimate);
+        return 0;
+    }
     rsph::ShockTubeOptions opt;
     opt.out = out;
     opt.threads = threads;

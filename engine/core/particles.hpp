@@ -10,9 +10,10 @@
 
 namespace rsph {
 
-// Fluid particles evolve; boundary particles carry a prescribed state (far-field tube ends,
-// later inlet/outlet ghosts) and only move with their own velocity.
-enum class ParticleKind : std::uint8_t { fluid = 0, boundary = 1 };
+// Fluid particles evolve. Boundary and inlet particles carry a prescribed state (far-field tube
+// ends, wall and outlet ghosts; the inlet's reservoir) and only move with their own velocity; an
+// inlet particle becomes fluid when it crosses into the domain (boundary/jet_boundaries.hpp).
+enum class ParticleKind : std::uint8_t { fluid = 0, boundary = 1, inlet = 2 };
 
 template <int D>
 struct Particles {

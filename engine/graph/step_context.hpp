@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "core/box.hpp"
@@ -25,10 +26,11 @@
 
 namespace rsph {
 
-enum class Stage : int { neighbours, density, pairs, timestep, gradients, pair_forces, integrate, count };
+enum class Stage : int { neighbours, density, pairs, timestep, gradients, pair_forces, integrate, boundaries, count };
 
 inline const char* stage_name(Stage s) {
-    static const char* names[] = {"neighbours", "density", "pairs", "timestep", "gradients", "pair_forces", "integrate"};
+    static const char* names[] = {"neighbours", "density", "pairs",       "timestep",
+                                  "gradients",  "pair_forces", "integrate", "boundaries"};
     return names[static_cast<int>(s)];
 }
 
@@ -49,6 +51,9 @@ struct StepContext {
     DensityParams density;
     double cfl = 0.3;
     std::uint64_t sort_interval = 16;  // steps between spatial sorts (0: never)
+    // Case-specific boundary conditions applied after each step (inlets, outlets, walls); may add
+    // and remove particles.
+    std::function<void(Particles<D>&)> boundaries;
 
     // state
     Particles<D> parts;
@@ -129,6 +134,12 @@ struct StepContext {
         time += dt;
         ++step;
         prepared = false;
+    }
+
+    // reads and writes whatever the case's boundary conditions need
+    void stage_boundaries() {
+        if (!boundaries) return;
+        timed(Stage::boundaries, [&] { boundaries(parts); });
     }
 
     // Bring h, rho, p, c up to date with the positions (before output, or the first step).

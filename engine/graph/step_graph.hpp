@@ -1,7 +1,7 @@
 #pragma once
 // One time step as a oneTBB flow graph:
 //
-//   neighbours -> density -> pairs -+-> timestep --+-> pair_forces -> integrate
+//   neighbours -> density -> pairs -+-> timestep --+-> pair_forces -> integrate -> boundaries
 //                                   +-> gradients -+
 //
 // timestep and gradients depend only on the interaction lists and run side by side; pair_forces
@@ -25,7 +25,8 @@ public:
           timestep_(g_, [this](const msg&) { ctx_.stage_timestep(); }),
           gradients_(g_, [this](const msg&) { ctx_.stage_gradients(); }),
           pair_forces_(g_, [this](const msg&) { ctx_.stage_pair_forces(); }),
-          integrate_(g_, [this](const msg&) { ctx_.stage_integrate(); }) {
+          integrate_(g_, [this](const msg&) { ctx_.stage_integrate(); }),
+          boundaries_(g_, [this](const msg&) { ctx_.stage_boundaries(); }) {
         using tbb::flow::make_edge;
         make_edge(neighbours_, density_);
         make_edge(density_, pairs_);
@@ -34,6 +35,7 @@ public:
         make_edge(timestep_, pair_forces_);
         make_edge(gradients_, pair_forces_);
         make_edge(pair_forces_, integrate_);
+        make_edge(integrate_, boundaries_);
     }
 
     StepGraph(const StepGraph&) = delete;
@@ -50,7 +52,7 @@ private:
 
     Context& ctx_;
     tbb::flow::graph g_;
-    node neighbours_, density_, pairs_, timestep_, gradients_, pair_forces_, integrate_;
+    node neighbours_, density_, pairs_, timestep_, gradients_, pair_forces_, integrate_, boundaries_;
 };
 
 }  // namespace rsph

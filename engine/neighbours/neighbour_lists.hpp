@@ -1,7 +1,7 @@
 #pragma once
 // Interaction lists: after the density stage each particle's candidate list is turned, in place,
 // into its list of partners: every b != a with |x_ab| < support(max(h_a, h_b)), exactly once
-// (pairs of two boundary particles excluded). Both particles of a pair list each other.
+// (pairs of two prescribed, non-fluid particles excluded). Both particles of a pair list each other.
 //
 // a's candidates cover support(h_a) * margin. A partner b whose larger support reaches a while
 // a's candidate radius did not reach b (h_b well above h_a: shocks, contacts) is an "extra", found
@@ -38,7 +38,7 @@ NeighbourStats finalise_neighbour_lists(const Particles<D>& parts, const Box<D>&
                                         Visit&& visit = {}) {
     const std::size_t n = parts.size();
     auto both_boundary = [&](std::size_t a, std::size_t b) {
-        return parts.kind[a] == ParticleKind::boundary && parts.kind[b] == ParticleKind::boundary;
+        return parts.kind[a] != ParticleKind::fluid && parts.kind[b] != ParticleKind::fluid;
     };
 
     // 1. extras (a <- b): b reaches a with its own support, a's candidates miss b.

@@ -1,0 +1,55 @@
+#!/usr/bin/python3
+"""Jet-front table and front views of the free-jet comparison (Figs. 12-13).
+
+usage: plot_free_jet.py OUT_DIR RUN [RUN ...]   (RUN: a folder under OUT_DIR written by rsph run)
+Prints the Markdown table of jet-front distances (jet_front.csv of each run) and writes
+OUT_DIR/free_jet_slices.png: the slab -9 m < y < 9 m seen from the front at the last two output
+times, jet gas (Origin 1) red, ambient blue.
+"""
+import csv
+import glob
+import os
+import sys
+
+import h5py
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+out, runs = sys.argv[1], sys.argv[2:]
+if not runs:
+    sys.exit(__doc__)
+fronts = {}
+for r in runs:
+    with open(os.path.join(out, r, "jet_front.csv")) as f:
+        fronts[r] = list(csv.DictReader(f))
+times = [row["time"] for row in fronts[runs[0]]][1:]
+print("| t [s] | " + " | ".join(runs) + " | momentum estimate |")
+print("|---" * (len(runs) + 2) + "|")
+for k, t in enumerate(times, start=1):
+    cells = [f"{float(fronts[r][k]['jet_front']):.1f}" for r in runs]
+    print(f"| {float(t):g} | " + " | ".join(cells) + f" | {float(fronts[runs[0]][k]['momentum_estimate']):.1f} |")
+
+shown = sorted(glob.glob(os.path.join(out, runs[0], "snapshot_*.h5")))[-2:]
+fig, axes = plt.subplots(len(shown), len(runs), figsize=(3.2 * len(runs), 5.5 * len(shown)), squeeze=False)
+for row, snap in enumerate(shown):
+    name = os.path.basename(snap)
+    for col, r in enumerate(runs):
+        ax = axes[row][col]
+        with h5py.File(os.path.join(out, r, name), "r") as f:
+            x = f["PartType0/Coordinates"][:]
+            o = f["PartType0/Origin"][:]
+            t = float(f["Header"].attrs["Time"])
+        slab = (x[:, 1] > -9.0) & (x[:, 1] < 9.0)
+        for origin, colour in ((0, "tab:blue"), (1, "tab:red")):
+            s = slab & (o == origin)
+            ax.scatter(x[s, 0], x[s, 2], s=2, c=colour, linewidths=0)
+        ax.set_aspect("equal")
+        ax.set_title(f"{r}, t = {t:g} s", fontsize=9)
+        ax.set_xlabel("x [m]")
+        if col == 0:
+            ax.set_ylabel("z [m]")
+fig.tight_layout()
+path = os.path.join(out, "free_jet_slices.png")
+fig.savefig(path, dpi=90)
+print(f"wrote {path}")

@@ -1,0 +1,64 @@
+#pragma once
+// Boundary conditions of the free jet, applied after every step:
+// - velocity inlet: a reservoir particle that has crossed z = 0 becomes fluid, and a new one is
+//   added `layers` spacings below it in the same column, so the reservoir stays full and the
+//   inflow is rho_j v_j per column cross-section (the nozzle's columns cover pi r^2);
+// - no-slip adiabatic wall: the wall ghosts are at rest with the ambient state; a fluid particle
+//   that reaches z < 0 is reflected (position and normal velocity), so none crosses the wall;
+// - pressure outlets: the ghosts beyond the other faces hold the ambient state at rest, and fluid
+//   that leaves the box is removed, in one compaction pass per step.
+// New ids continue from `next_id` in index order, so they are unique and stable and do not
+// depend on the thread count.
+#include <cstdint>
+#include <vector>
+
+#include "core/box.hpp"
+#include "core/particles.hpp"
+
+namespace rsph {
+
+struct JetBoundaries {
+    Box<3> box;
+    double spacing = 1.0;
+    int layers = 4;
+    std::uint64_t next_id = 0;
+    std::uint64_t injected = 0, removed = 0;
+
+    void operator()(Particles<3>& p) {
+        const std::size_t n = p.size();
+        std::vector<std::uint8_t> remove(n, 0);
+        std::size_t nremove = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (p.kind[i] == ParticleKind::inlet) {
+                if (p.x[i][2] < 0.0) continue;
+                p.kind[i] = ParticleKind::fluid;
+                // copies: append() may reallocate the arrays these would point into
+                Vec<3> x = p.x[i];
+                x[2] -= layers * spacing;
+                const Vec<3> v = p.v[i];
+                const double m = p.m[i], rho = p.rho[i], pr = p.p[i], e = p.e[i], h = p.h[i], c = p.c[i];
+                const std::size_t k = p.append(x, v, m, rho, pr, e, h, next_id++, ParticleKind::inlet, 1);
+                p.c[k] = c;
+                ++injected;
+                continue;
+            }
+            if (p.kind[i] != ParticleKind::fluid) continue;
+            Vec<3>& x = p.x[i];
+            if (x[2] < 0.0) {  // wall (or back into the nozzle): reflect
+                x[2] = -x[2];
+                p.v[i][2] = -p.v[i][2];
+                p.vhalf[i][2] = -p.vhalf[i][2];
+            }
+            if (x[0] < box.lo[0] || x[0] >= box.hi[0] || x[1] < box.lo[1] || x[1] >= box.hi[1] || x[2] >= box.hi[2]) {
+                remove[i] = 1;
+                ++nremove;
+            }
+        }
+        if (nremove) {
+            remove.resize(p.size(), 0);
+            removed += p.compact(remove);
+        }
+    }
+};
+
+}  // namespace rsph

@@ -1,0 +1,147 @@
+#include "cases/free_jet_run.hpp"
+
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "boundary/jet_boundaries.hpp"
+#include "cases/free_jet_case.hpp"
+#include "cases/scheme_keys.hpp"
+#include "driver/run_loop.hpp"
+#include "io/particle_snapshot.hpp"
+#include "io/run_output.hpp"
+
+namespace rsph {
+
+namespace {
+
+// The summation density of a lattice differs from m/dx^3 by the kernel's lattice bias (2e-3 at
+// h_factor 0.9 in 3D). Ghosts and inflow carry the density the sum gives, and every particle's e is
+// set so that its pressure is exactly the prescribed one: a box at rest then stays at rest.
+void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
+    ctx.prepare();
+    auto& p = ctx.parts;
+    std::size_t centre = p.size();
+    double best = std::numeric_limits<double>::infinity();
+    const Vec<3> mid = 0.5 * (ctx.box.lo + ctx.box.hi);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != ParticleKind::fluid) continue;
+        const double d = (p.x[i] - mid).squaredNorm();
+        if (d < best) best = d, centre = i;
+    }
+    if (centre == p.size()) return;
+    const double scale = p.rho[centre] / (p.m[centre] / std::pow(setup.spacing, 3));
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] != ParticleKind::fluid) {
+            p.rho[i] *= scale;
+            p.h[i] = p.h[centre];
+        }
+        p.p[i] = p.kind[i] == ParticleKind::inlet ? setup.jet_p : setup.ambient_p;
+        p.e[i] = ctx.eos.internal_energy(p.rho[i], p.p[i]);
+        p.c[i] = ctx.eos.sound_speed(p.rho[i], p.p[i]);
+    }
+}
+
+nlohmann::json summary(const io::Params& params, const FreeJetResult& r, const FreeJetOptions& opt) {
+    nlohmann::json j;
+    j["case"] = "free_jet";
+    j["source"] = params.source;
+    j["status"] = r.failure.empty() ? "ok" : "failed";
+    if (!r.failure.empty()) j["failure"] = r.failure;
+    j["parameters"] = params.to_json(free_jet_schema());
+    j["steps"] = r.steps;
+    j["time"] = r.time;
+    j["wall_seconds"] = r.wall_seconds;
+    j["threads"] = opt.threads;
+    j["particle_updates_per_second"] = r.updates_per_second;
+    std::size_t fluid = 0;
+    for (auto k : r.final_state.kind) fluid += k == ParticleKind::fluid;
+    j["particles"] = {{"max", r.max_particles}, {"final", r.final_state.size()}, {"final_fluid", fluid},
+                      {"injected", r.injected}, {"removed", r.removed}};
+    const double area = std::numbers::pi * r.setup.nozzle_radius * r.setup.nozzle_radius;
+    j["inlet_mass_flux"] = {{"measured", r.inlet_mass_flux},
+                            {"rho_v_pi_r2", r.setup.jet_rho() * r.setup.nozzle_speed * area}};
+    j["head_speed_estimate"] = r.setup.head_speed_estimate();
+    nlohmann::json front = nlohmann::json::array();
+    for (const auto& f : r.front)
+        front.push_back({{"time", f.time}, {"front", f.front}, {"estimate", f.estimate}, {"jet_mass", f.jet_mass},
+                         {"particles", f.particles}});
+    j["jet_front"] = front;
+    nlohmann::json stages;
+    for (int s = 0; s < static_cast<int>(Stage::count); ++s)
+        stages[stage_name(static_cast<Stage>(s))] = r.timers.seconds[s];
+    j["stage_seconds"] = stages;
+    return j;
+}
+
+}  // namespace
+
+FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) {
+    FreeJetResult res;
+    res.setup = free_jet_from_params(params);
+    using Context = StepContext<3>;
+    Context ctx;
+    ctx.scheme = scheme_from_params(params);
+    ctx.density = density_from_params(params);
+    ctx.eos = IdealGas{ctx.scheme.gamma};
+    ctx.cfl = params.real("cfl");
+    JetBoundaries bc;
+    bc.next_id = make_free_jet(res.setup, Context::kernel::support_factor, ctx.parts, ctx.box);
+    bc.box = ctx.box;
+    bc.spacing = res.setup.spacing;
+    bc.layers = jet_ghost_layers(res.setup.h_factor, Context::kernel::support_factor);
+    balance_lattice_density(ctx, res.setup);
+    std::size_t max_particles = ctx.parts.size();
+    ctx.boundaries = [&](Particles<3>& p) {
+        bc(p);
+        max_particles = std::max(max_particles, p.size());
+    };
+
+    std::optional<io::RunOutput> out;
+    if (opt.out) {
+        std::filesystem::create_directories(*opt.out);
+        out.emplace(*opt.out);
+    }
+    const std::string scheme_name(to_string(ctx.scheme.kind));
+    std::ostringstream csv;
+    csv << "time,jet_front,momentum_estimate,jet_mass,particles\n";
+    auto on_output = [&](Context& c) {
+        const JetFrontSample f{c.time, jet_front_distance(c.parts), res.setup.head_speed_estimate() * c.time,
+                               jet_mass(c.parts), c.parts.size()};
+        res.front.push_back(f);
+        csv << f.time << ',' << f.front << ',' << f.estimate << ',' << f.jet_mass << ',' << f.particles << '\n';
+        if (out) {
+            io::SnapshotData s = io::to_snapshot(c.parts, c.time, c.box, scheme_name);
+            s.units = io::UnitSystem::si();
+            out->write_snapshot(s);
+            io::write_text_atomic(*opt.out / "jet_front.csv", csv.str());
+        }
+    };
+    RunControl ctl;
+    ctl.t_end = params.real("t_end");
+    ctl.output_interval = params.real("output.interval");
+    Progress progress(opt.progress);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+        run_loop(ctx, ctl, on_output, progress);
+    } catch (const RunFailure& f) {
+        res.failure = f.what();
+    }
+    res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.updates_per_second = progress.updates_per_second();
+    res.steps = ctx.step;
+    res.time = ctx.time;
+    res.injected = bc.injected;
+    res.removed = bc.removed;
+    res.max_particles = max_particles;
+    const double m_jet = res.setup.jet_rho() * std::pow(res.setup.spacing, 3);
+    res.inlet_mass_flux = res.time > 0.0 ? static_cast<double>(bc.injected) * m_jet / res.time : 0.0;
+    res.timers = ctx.timers;
+    res.final_state = std::move(ctx.parts);
+    if (out) io::write_json_atomic(*opt.out / "summary.json", summary(params, res, opt));
+    return res;
+}
+
+}  // namespace rsph

@@ -1,0 +1,42 @@
+#pragma once
+// Running a free_jet case: set-up, the time loop with the jet's boundaries, snapshots, the
+// jet-front distance at every output time (CSV and summary.json).
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/free_jet.hpp"
+#include "graph/step_context.hpp"
+#include "io/params.hpp"
+#include "io/progress.hpp"
+
+namespace rsph {
+
+struct JetFrontSample {
+    double time, front, estimate, jet_mass;
+    std::size_t particles;
+};
+
+struct FreeJetResult {
+    FreeJetSetup setup;
+    std::vector<JetFrontSample> front;
+    std::uint64_t steps = 0, injected = 0, removed = 0;
+    std::size_t max_particles = 0;
+    double time = 0.0, wall_seconds = 0.0, updates_per_second = 0.0;
+    double inlet_mass_flux = 0.0;  // measured: injected mass / time
+    Particles<3> final_state;
+    StageTimers timers;
+    std::string failure;
+};
+
+struct FreeJetOptions {
+    std::optional<std::filesystem::path> out;
+    Progress::Mode progress = Progress::Mode::off;
+    int threads = 0;
+};
+
+FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt);
+
+}  // namespace rsph

@@ -1,0 +1,72 @@
+// The free jet's boundaries on the coarse preset: an ambient box with outlets and no jet stays at
+// rest; the inlet injects rho v per column cross-section; ids stay unique; gas leaves through the
+// outlets and never through the wall.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "cases/free_jet_case.hpp"
+#include "cases/free_jet_run.hpp"
+
+namespace {
+
+rsph::io::Params jet_params(const std::vector<std::string>& sets) {
+    return rsph::io::load_params(std::string(RSPH_SOURCE_DIR) + "/cases/free_jet_small.yaml", sets,
+                                 [](const std::string&, const std::string&) -> const rsph::io::Schema& {
+                                     return rsph::free_jet_schema();
+                                 });
+}
+
+}  // namespace
+
+TEST_CASE("free jet: a box of ambient air with outlets and no jet stays at rest") {
+    for (const std::string scheme : {"scheme=rsph", "scheme=gsph", "scheme=sph"}) {
+        CAPTURE(scheme);
+        const auto r = rsph::run_free_jet(jet_params({scheme, "jet.on=false", "t_end=0.01"}), {});
+        REQUIRE(r.failure.empty());
+        double vmax = 0.0, dp = 0.0;
+        for (std::size_t i = 0; i < r.final_state.size(); ++i) {
+            if (r.final_state.kind[i] != rsph::ParticleKind::fluid) continue;
+            vmax = std::max(vmax, r.final_state.v[i].norm());
+            dp = std::max(dp, std::abs(r.final_state.p[i] - 101000.0));
+        }
+        MESSAGE(scheme << ": max |v| " << vmax << " m/s, max |p - p_a| " << dp << " Pa after " << r.steps << " steps");
+        CHECK(vmax < 1e-9);
+        CHECK(dp < 1e-6);
+        CHECK(r.removed == 0);
+        CHECK(r.injected == 0);
+    }
+}
+
+TEST_CASE("free jet: inlet mass flux, unique ids, outflow and wall") {
+    const auto params = jet_params({"scheme=gsph", "t_end=0.05"});
+    const auto r = rsph::run_free_jet(params, {});
+    REQUIRE(r.failure.empty());
+    const auto& s = r.setup;
+    // The nozzle's lattice columns: the exact inflow is rho v (columns dx^2); pi r^2 is 4.5 % larger here.
+    int columns = 0;
+    for (double x = -s.box_x / 2 + s.spacing / 2; x < s.box_x / 2; x += s.spacing)
+        for (double y = -s.box_y / 2 + s.spacing / 2; y < s.box_y / 2; y += s.spacing)
+            columns += x * x + y * y < s.nozzle_radius * s.nozzle_radius;
+    const double dx = s.spacing, v = s.nozzle_speed, t = r.time;
+    // a column's particle crosses z = 0 at t = (k + 1/2) dx / v
+    const double crossings = columns * std::floor(t * v / dx + 0.5);
+    CHECK(static_cast<double>(r.injected) == crossings);
+    const double design = s.jet_rho() * v * std::numbers::pi * s.nozzle_radius * s.nozzle_radius;
+    MESSAGE("inlet mass flux " << r.inlet_mass_flux << " kg/s, rho v pi r^2 = " << design << " kg/s");
+    CHECK(r.inlet_mass_flux == doctest::Approx(design).epsilon(0.10));
+    std::set<std::uint64_t> ids(r.final_state.id.begin(), r.final_state.id.end());
+    CHECK(ids.size() == r.final_state.size());
+    std::size_t below = 0, jet = 0;
+    for (std::size_t i = 0; i < r.final_state.size(); ++i) {
+        if (r.final_state.kind[i] != rsph::ParticleKind::fluid) continue;
+        below += r.final_state.x[i][2] < 0.0;
+        jet += r.final_state.origin[i] == 1;
+    }
+    CHECK(below == 0);
+    CHECK(jet == r.injected);  // nothing of the jet has reached an outlet yet
+    CHECK(r.front.back().front > 0.0);
+}
