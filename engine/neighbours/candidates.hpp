@@ -23,12 +23,9 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
     const std::size_t n = parts.size();
     cand.list.resize(n);
     cand.radius.resize(n);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        std::vector<std::pair<std::uint32_t, double>> scratch;
-        for (std::size_t i = begin; i < end; ++i) {
-            cand.radius[i] = Kernel::support(parts.h[i]) * margin;
-            tree.radius_query(parts.x[i], cand.radius[i], cand.list[i], scratch);
-        }
+    parallel_for(n, [&](std::size_t i) {
+        cand.radius[i] = Kernel::support(parts.h[i]) * margin;
+        tree.radius_query(parts.x[i], cand.radius[i], cand.list[i]);
     });
 }
 

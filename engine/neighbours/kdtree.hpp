@@ -62,12 +62,9 @@ public:
 
     // All indices j with |x_j - q| < radius (minimum image on periodic axes), in the tree's
     // (deterministic) traversal order, or sorted ascending where periodic images were searched.
-    // `scratch` is reused between calls to avoid allocation.
-    void radius_query(const Vec<D>& q, double radius, std::vector<Index>& out,
-                      std::vector<std::pair<Index, double>>& scratch) const {
+    void radius_query(const Vec<D>& q, double radius, std::vector<Index>& out) const {
         out.clear();
         if (size() == 0) return;
-        (void)scratch;
         const double r2 = radius * radius;
         const nanoflann::SearchParams params(32, 0.0f, false);
         auto collect = [&](const Vec<D>& centre) {

@@ -49,7 +49,6 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
     const double taylor_step = 0.1 * std::sqrt(prm.tolerance);
 
     parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        std::vector<std::pair<std::uint32_t, double>> scratch;
         std::vector<double> r;
         for (std::size_t a = begin; a < end; ++a) {
             if (parts.kind[a] != ParticleKind::fluid) continue;
@@ -75,7 +74,7 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, con
             for (; it < prm.max_iterations; ++it) {
                 if (Kernel::support(h) > cand.radius[a]) {
                     cand.radius[a] = Kernel::support(h) * prm.search_margin;
-                    tree.radius_query(parts.x[a], cand.radius[a], cand.list[a], scratch);
+                    tree.radius_query(parts.x[a], cand.radius[a], cand.list[a]);
                     distances();
                     requeried[a] = 1;
                 }

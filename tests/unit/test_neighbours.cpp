@@ -87,7 +87,6 @@ void check_radius_query(std::uint32_t periodic_mask, std::size_t n, std::uint64_
 
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     std::vector<std::uint32_t> got;
-    std::vector<std::pair<std::uint32_t, double>> scratch;
     std::size_t total = 0, mismatches = 0;
     // queries at particles and at random points; the radius spans the whole candidate range
     const std::size_t nq = 400;
@@ -102,7 +101,7 @@ void check_radius_query(std::uint32_t periodic_mask, std::size_t n, std::uint64_
         if (s % 10 == 3) q[0] = box.lo[0];
         if (s % 10 == 7) q[D - 1] = std::nextafter(box.hi[D - 1], box.lo[D - 1]);
         const double radius = 3.0 * h0 * (1.0 + 3.0 * u01(rng)) * 1.2;
-        tree.radius_query(q, radius, got, scratch);
+        tree.radius_query(q, radius, got);
         std::sort(got.begin(), got.end());  // tree order, or sorted where images were searched
         const auto want = brute_radius(box, parts.x, q, radius);
         total += want.size();
