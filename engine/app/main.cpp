@@ -37,12 +37,21 @@ std::string keys_help() {
 
 fs::path default_out(const fs::path& case_file) { return fs::path("out") / case_file.stem(); }
 
-int run_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out, int threads, bool quiet) {
+int run_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out, int threads, bool quiet,
+                const fs::path& restart) {
     const auto params = rsph::io::load_params(case_file, sets, schema_for);
+    if (!restart.empty()) {
+        if (params.string("case") != "free_jet")
+            throw ParamError(case_file.string() + ": --restart: only free_jet runs write checkpoints so far");
+        if (!fs::is_regular_file(restart / "checkpoint.bin"))
+            throw ParamError("--restart " + restart.string() + ": no checkpoint.bin there");
+        out = restart;
+    }
     if (out.empty()) out = default_out(case_file);
     if (params.string("case") == "free_jet") {
         rsph::FreeJetOptions jopt;
         jopt.out = out;
+        if (!restart.empty()) jopt.restart = restart;
         jopt.threads = threads;
         jopt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
         const auto r = rsph::run_free_jet(params, jopt);
@@ -158,7 +167,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.footer(keys_help());
 
-    fs::path case_file, out;
+    fs::path case_file, out, restart;
     std::vector<std::string> sets;
     int threads = 0;
     bool quiet = false;
@@ -169,6 +178,7 @@ int main(int argc, char** argv) {
     run->add_option("--out", out, "output folder (default out/<case name>)");
     run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
     run->add_flag("--quiet", quiet, "no progress line");
+    run->add_option("--restart", restart, "continue the run in DIR from its checkpoint.bin (free_jet), writing into DIR");
     run->footer(keys_help());
 
     std::vector<std::string> schemes{"rsph", "gsph", "gsph2", "sph"};
@@ -198,7 +208,7 @@ int main(int argc, char** argv) {
     const int nthreads = threads > 0 ? threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(nthreads));
     try {
-        if (*run) return run_command(case_file, sets, out, nthreads, quiet);
+        if (*run) return run_command(case_file, sets, out, nthreads, quiet, restart);
         if (*bench) {
             bopt.threads = nthreads;
             return rsph::app::bench_command(bopt);

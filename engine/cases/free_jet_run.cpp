@@ -11,6 +11,7 @@
 #include "cases/scheme_keys.hpp"
 #include "driver/run_loop.hpp"
 #include "io/particle_snapshot.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 
 namespace rsph {
@@ -92,8 +93,37 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     bc.box = ctx.box;
     bc.spacing = res.setup.spacing;
     bc.layers = jet_ghost_layers(res.setup.h_factor, Context::kernel::support_factor);
-    balance_lattice_density(ctx, res.setup);
     std::size_t max_particles = ctx.parts.size();
+    std::ostringstream csv;
+    csv << "time,jet_front,momentum_estimate,jet_mass,particles\n";
+    std::vector<io::XdmfEntry> restored_outputs;
+    if (opt.restart) {
+        // The state right after the step that reached the checkpoint time: continuing from it
+        // repeats the uninterrupted run exactly. Only t_end may differ from the original run.
+        const auto meta = io::read_checkpoint(*opt.restart / "checkpoint.bin", ctx.parts);
+        auto now = params.to_json(free_jet_schema()), then = meta.at("parameters");
+        now.erase("t_end");
+        then.erase("t_end");
+        if (now != then)
+            throw io::ParamError(params.source + ": the case's keys differ from those of the run in " +
+                                 opt.restart->string() + " (only t_end may change on --restart)");
+        ctx.time = meta.at("time").get<double>();
+        ctx.step = meta.at("step").get<std::uint64_t>();
+        bc.next_id = meta.at("next_id").get<std::uint64_t>();
+        bc.injected = meta.at("injected").get<std::uint64_t>();
+        bc.removed = meta.at("removed").get<std::uint64_t>();
+        max_particles = meta.at("max_particles").get<std::size_t>();
+        csv.str("");
+        csv << meta.at("csv").get<std::string>();
+        for (const auto& f : meta.at("front"))
+            res.front.push_back({f.at(0).get<double>(), f.at(1).get<double>(), f.at(2).get<double>(),
+                                 f.at(3).get<double>(), f.at(4).get<std::size_t>()});
+        for (const auto& e : meta.at("outputs"))
+            restored_outputs.push_back({e.at(0).get<std::string>(), e.at(1).get<double>(), e.at(2).get<std::size_t>(),
+                                        e.at(3).get<int>(), e.at(4).get<bool>()});
+    } else {
+        balance_lattice_density(ctx, res.setup);
+    }
     ctx.boundaries = [&](Particles<3>& p) {
         bc(p);
         max_particles = std::max(max_particles, p.size());
@@ -103,10 +133,9 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     if (opt.out) {
         std::filesystem::create_directories(*opt.out);
         out.emplace(*opt.out);
+        out->restore(restored_outputs);
     }
     const std::string scheme_name(to_string(ctx.scheme.kind));
-    std::ostringstream csv;
-    csv << "time,jet_front,momentum_estimate,jet_mass,particles\n";
     auto on_output = [&](Context& c) {
         const JetFrontSample f{c.time, jet_front_distance(c.parts), res.setup.head_speed_estimate() * c.time,
                                jet_mass(c.parts), c.parts.size()};
@@ -119,13 +148,31 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
             io::write_text_atomic(*opt.out / "jet_front.csv", csv.str());
         }
     };
+    auto on_checkpoint = [&](Context& c, Particles<3>& raw) {
+        if (!out) return;
+        nlohmann::json meta;
+        meta["time"] = c.time;
+        meta["step"] = c.step;
+        meta["next_id"] = bc.next_id;
+        meta["injected"] = bc.injected;
+        meta["removed"] = bc.removed;
+        meta["max_particles"] = max_particles;
+        meta["parameters"] = params.to_json(free_jet_schema());
+        meta["csv"] = csv.str();
+        meta["front"] = nlohmann::json::array();
+        for (const auto& f : res.front) meta["front"].push_back({f.time, f.front, f.estimate, f.jet_mass, f.particles});
+        meta["outputs"] = nlohmann::json::array();
+        for (const auto& e : out->entries()) meta["outputs"].push_back({e.file_name, e.time, e.n, e.dimension, e.has_origin});
+        io::write_checkpoint(*opt.out / "checkpoint.bin", raw, meta);
+    };
     RunControl ctl;
     ctl.t_end = params.real("t_end");
     ctl.output_interval = params.real("output.interval");
+    ctl.checkpoint_interval = params.real("checkpoint.interval");
     Progress progress(opt.progress);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-        run_loop(ctx, ctl, on_output, progress);
+        run_loop(ctx, ctl, on_output, progress, on_checkpoint);
     } catch (const RunFailure& f) {
         res.failure = f.what();
     }

@@ -33,6 +33,7 @@ struct FreeJetResult {
 
 struct FreeJetOptions {
     std::optional<std::filesystem::path> out;
+    std::optional<std::filesystem::path> restart;  // continue from this folder's checkpoint.bin
     Progress::Mode progress = Progress::Mode::off;
     int threads = 0;
 };

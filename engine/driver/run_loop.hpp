@@ -3,6 +3,7 @@
 // first unphysical state, and reports progress.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,7 +20,13 @@ public:
 
 struct RunControl {
     double t_end = 0.0;
-    double output_interval = 0.0;  // 0: initial and final state only
+    double output_interval = 0.0;      // 0: initial and final state only
+    double checkpoint_interval = 0.0;  // 0: no checkpoints
+};
+
+struct NoCheckpoint {
+    template <class C, class P>
+    void operator()(C&, P&) const {}
 };
 
 // The first fluid particle whose state is non-finite or non-physical, or size() if none.
@@ -42,9 +49,13 @@ std::string describe_bad_particle(const Particles<D>& p, std::size_t i, std::uin
     return os.str();
 }
 
-// on_output(ctx) is called with a prepared state at t = 0, at every output time and at t_end.
-template <class Context, class OnOutput>
-void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progress& progress) {
+// on_output(ctx) is called with a prepared state at t = 0, at every output time and at t_end;
+// on_checkpoint(ctx, particles) after that, with a copy of the particles as they were right after
+// the step that reached the checkpoint time, before anything was recomputed from them, so a run
+// continued from it repeats the same steps bit for bit.
+template <class Context, class OnOutput, class OnCheckpoint = NoCheckpoint>
+void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progress& progress,
+              OnCheckpoint&& on_checkpoint = {}) {
     StepGraph<Context> graph(ctx);
     auto check = [&](bool density) {
         const std::size_t bad = first_bad_particle(ctx.parts, density);
@@ -54,13 +65,14 @@ void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progres
     check(true);
     if (ctx.time == 0.0 || ctx.step == 0) on_output(ctx);
 
-    const double interval = ctl.output_interval;
-    auto next_output_after = [&](double t) {
+    auto next_after = [&](double t, double interval) {
         if (interval <= 0.0) return ctl.t_end;
         const double k = std::floor(t / interval + 1e-9) + 1.0;
         return std::min(k * interval, ctl.t_end);
     };
-    double target = next_output_after(ctx.time);
+    double next_output = next_after(ctx.time, ctl.output_interval);
+    double next_checkpoint = ctl.checkpoint_interval > 0.0 ? next_after(ctx.time, ctl.checkpoint_interval) : ctl.t_end;
+    double target = std::min(next_output, next_checkpoint);
     progress.start(ctx.time, ctl.t_end);
     while (ctx.time < ctl.t_end) {
         const double remaining = target - ctx.time;
@@ -70,12 +82,20 @@ void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progres
         check(false);
         if (!(ctx.dt > 0.0) || !std::isfinite(ctx.dt))
             throw RunFailure("time step collapsed to " + std::to_string(ctx.dt) + " at step " + std::to_string(ctx.step));
-        if (ctx.time >= target) {
+        const bool checkpoint = ctl.checkpoint_interval > 0.0 && ctx.time >= next_checkpoint;
+        std::optional<decltype(ctx.parts)> raw;
+        if (checkpoint) raw = ctx.parts;
+        if (ctx.time >= next_output) {
             ctx.prepare();
             check(true);
             on_output(ctx);
-            target = next_output_after(ctx.time);
+            next_output = next_after(ctx.time, ctl.output_interval);
         }
+        if (checkpoint) {
+            on_checkpoint(ctx, *raw);
+            next_checkpoint = next_after(ctx.time, ctl.checkpoint_interval);
+        }
+        target = std::min(next_output, next_checkpoint);
         progress.update(ctx.time, ctx.step, ctx.dt, ctx.parts.size());
     }
     progress.finish(ctx.time, ctx.step, ctx.parts.size());

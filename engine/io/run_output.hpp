@@ -23,6 +23,7 @@ public:
     // Writes snapshot_NNNN.h5 and rewrites snapshots.xmf; returns the snapshot's file name.
     std::string write_snapshot(const SnapshotData& s);
     const std::vector<XdmfEntry>& entries() const { return entries_; }
+    void restore(std::vector<XdmfEntry> e) { entries_ = std::move(e); }
 
 private:
     std::filesystem::path dir_;

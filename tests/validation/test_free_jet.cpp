@@ -8,6 +8,8 @@
 #include <numbers>
 #include <set>
 
+#include <unistd.h>
+
 #include "cases/free_jet_case.hpp"
 #include "cases/free_jet_run.hpp"
 
@@ -69,4 +71,46 @@ TEST_CASE("free jet: inlet mass flux, unique ids, outflow and wall") {
     CHECK(below == 0);
     CHECK(jet == r.injected);  // nothing of the jet has reached an outlet yet
     CHECK(r.front.back().front > 0.0);
+}
+
+TEST_CASE("free jet: a run continued from its checkpoint is bitwise the uninterrupted run") {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("rsph_restart_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const std::vector<std::string> common{"checkpoint.interval=0.01", "output.interval=0.005"};
+    auto with = [&](const char* t_end) {
+        auto s = common;
+        s.push_back(t_end);
+        return jet_params(s);
+    };
+    rsph::FreeJetOptions first;
+    first.out = dir / "continued";
+    REQUIRE(rsph::run_free_jet(with("t_end=0.01"), first).failure.empty());  // stops at the checkpoint
+    REQUIRE(fs::exists(dir / "continued" / "checkpoint.bin"));
+    rsph::FreeJetOptions cont = first;
+    cont.restart = dir / "continued";
+    const auto a = rsph::run_free_jet(with("t_end=0.02"), cont);
+    rsph::FreeJetOptions straight;
+    straight.out = dir / "straight";
+    const auto b = rsph::run_free_jet(with("t_end=0.02"), straight);
+    REQUIRE(a.failure.empty());
+    REQUIRE(b.failure.empty());
+    CHECK(a.steps == b.steps);
+    CHECK(a.final_state.id == b.final_state.id);
+    CHECK(a.final_state.x == b.final_state.x);
+    CHECK(a.final_state.v == b.final_state.v);
+    CHECK(a.final_state.e == b.final_state.e);
+    CHECK(a.final_state.rho == b.final_state.rho);
+    CHECK(a.injected == b.injected);
+    REQUIRE(a.front.size() == b.front.size());
+    for (std::size_t k = 0; k < a.front.size(); ++k) CHECK(a.front[k].front == b.front[k].front);
+    // both folders hold the same snapshot series
+    for (const char* f : {"snapshot_0004.h5", "jet_front.csv"}) CHECK(fs::exists(dir / "continued" / f));
+    // a changed key other than t_end is refused
+    rsph::FreeJetOptions bad = cont;
+    CHECK_THROWS_AS(rsph::run_free_jet(jet_params({"checkpoint.interval=0.01", "output.interval=0.005", "t_end=0.03",
+                                                   "cfl=0.2"}),
+                                       bad),
+                    rsph::io::ParamError);
+    fs::remove_all(dir);
 }
