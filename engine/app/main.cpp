@@ -37,6 +37,12 @@ std::string keys_help() {
 
 fs::path default_out(const fs::path& case_file) { return fs::path("out") / case_file.stem(); }
 
+int report_failure(const fs::path& case_file, const std::string& failure, const fs::path& out) {
+    std::cerr << "rsph: error: " << case_file.string() << ": " << failure
+              << "\nrsph: the last good snapshot is kept in " << out.string() << "\n";
+    return 3;
+}
+
 int run_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out, int threads, bool quiet,
                 const fs::path& restart) {
     const auto params = rsph::io::load_params(case_file, sets, schema_for);
@@ -55,11 +61,7 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
         jopt.threads = threads;
         jopt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
         const auto r = rsph::run_free_jet(params, jopt);
-        if (!r.failure.empty()) {
-            std::cerr << "rsph: error: " << case_file.string() << ": " << r.failure
-                      << "\nrsph: the last good snapshot is kept in " << out.string() << "\n";
-            return 3;
-        }
+        if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
         std::printf("%s: %s, %llu steps to t = %g s in %.1f s (%.3g particle-updates/s), %zu particles at the end\n",
                     case_file.string().c_str(), params.string("scheme").c_str(),
                     static_cast<unsigned long long>(r.steps), r.time, r.wall_seconds, r.updates_per_second,
@@ -73,11 +75,7 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
     opt.threads = threads;
     opt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
     const auto r = rsph::run_shock_tube(params, opt);
-    if (!r.failure.empty()) {
-        std::cerr << "rsph: error: " << case_file.string() << ": " << r.failure
-                  << "\nrsph: the last good snapshot is kept in " << out.string() << "\n";
-        return 3;
-    }
+    if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
     std::printf("%s: %s, %llu steps to t = %g in %.2f s; L1 rho %.6f v %.6f p %.6f e %.6f -> %s\n",
                 case_file.string().c_str(), params.string("scheme").c_str(),
                 static_cast<unsigned long long>(r.steps), r.time, r.wall_seconds, r.l1.rho, r.l1.v, r.l1.p, r.l1.e,

@@ -8,6 +8,7 @@
 
 #include "boundary/jet_boundaries.hpp"
 #include "cases/free_jet_case.hpp"
+#include "cases/run_summary.hpp"
 #include "cases/scheme_keys.hpp"
 #include "driver/run_loop.hpp"
 #include "io/particle_snapshot.hpp"
@@ -46,16 +47,8 @@ void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
 }
 
 nlohmann::json summary(const io::Params& params, const FreeJetResult& r, const FreeJetOptions& opt) {
-    nlohmann::json j;
-    j["case"] = "free_jet";
-    j["source"] = params.source;
-    j["status"] = r.failure.empty() ? "ok" : "failed";
-    if (!r.failure.empty()) j["failure"] = r.failure;
-    j["parameters"] = params.to_json(free_jet_schema());
-    j["steps"] = r.steps;
-    j["time"] = r.time;
-    j["wall_seconds"] = r.wall_seconds;
-    j["threads"] = opt.threads;
+    nlohmann::json j = run_summary(params, free_jet_schema(),
+                                   {"free_jet", r.failure, r.steps, r.time, r.wall_seconds, opt.threads, &r.timers});
     j["particle_updates_per_second"] = r.updates_per_second;
     std::size_t fluid = 0;
     for (auto k : r.final_state.kind) fluid += k == ParticleKind::fluid;
@@ -70,10 +63,6 @@ nlohmann::json summary(const io::Params& params, const FreeJetResult& r, const F
         front.push_back({{"time", f.time}, {"front", f.front}, {"estimate", f.estimate}, {"jet_mass", f.jet_mass},
                          {"particles", f.particles}});
     j["jet_front"] = front;
-    nlohmann::json stages;
-    for (int s = 0; s < static_cast<int>(Stage::count); ++s)
-        stages[stage_name(static_cast<Stage>(s))] = r.timers.seconds[s];
-    j["stage_seconds"] = stages;
     return j;
 }
 

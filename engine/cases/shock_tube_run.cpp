@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cases/run_summary.hpp"
 #include "cases/scheme_keys.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "driver/run_loop.hpp"
@@ -86,26 +87,14 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
 }
 
 nlohmann::json shock_tube_summary(const io::Params& params, const ShockTubeResult& r, const ShockTubeOptions& opt) {
-    nlohmann::json j;
-    j["case"] = "shock_tube";
-    j["source"] = params.source;
-    j["status"] = r.failure.empty() ? "ok" : "failed";
-    if (!r.failure.empty()) j["failure"] = r.failure;
-    j["parameters"] = params.to_json(shock_tube_schema());
-    j["steps"] = r.steps;
-    j["time"] = r.time;
-    j["wall_seconds"] = r.wall_seconds;
-    j["threads"] = opt.threads;
+    nlohmann::json j = run_summary(params, shock_tube_schema(),
+                                   {"shock_tube", r.failure, r.steps, r.time, r.wall_seconds, opt.threads, &r.timers});
     std::size_t fluid = 0;
     for (auto k : r.final_state.kind) fluid += k == ParticleKind::fluid;
     j["particles"] = {{"fluid", fluid}, {"boundary", r.final_state.size() - fluid}};
     j["conserved"] = {{"start", r.start.to_json()}, {"end", r.end.to_json()}};
     if (r.failure.empty())
         j["l1"] = {{"rho", r.l1.rho}, {"v", r.l1.v}, {"p", r.l1.p}, {"e", r.l1.e}, {"particles", r.l1.n}};
-    nlohmann::json stages;
-    for (int s = 0; s < static_cast<int>(Stage::count); ++s)
-        stages[stage_name(static_cast<Stage>(s))] = r.timers.seconds[s];
-    j["stage_seconds"] = stages;
     j["density_iteration"] = {{"requeried", r.density.requeried}, {"not_converged", r.density.not_converged},
                               {"max_iterations", r.density.max_iterations_used}};
     return j;
