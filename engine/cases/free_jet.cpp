@@ -23,9 +23,9 @@ std::uint64_t make_free_jet(const FreeJetSetup& s, double support_factor, Partic
     box.hi = Vec<3>(0.5 * nx * dx, 0.5 * ny * dx, nz * dx);
     box.periodic = {false, false, false};
     const int g = jet_ghost_layers(s.h_factor, support_factor);
-    const double rho_a = s.ambient_rho(), rho_j = s.jet_rho();
-    const double m_a = rho_a * dx * dx * dx, m_j = rho_j * dx * dx * dx;
-    const double e_a = eos.internal_energy(rho_a, s.ambient_p), e_j = eos.internal_energy(rho_j, s.jet_p);
+    const double rho_j = s.jet_rho();
+    const double m_j = rho_j * dx * dx * dx;
+    const double e_j = eos.internal_energy(rho_j, s.jet_p);
     const double h = s.h_factor * dx;
     std::uint64_t id = 0;
     for (int k = -g; k < nz + g; ++k)
@@ -39,8 +39,9 @@ std::uint64_t make_free_jet(const FreeJetSetup& s, double support_factor, Partic
                     n = p.append(x, Vec<3>(0.0, 0.0, s.nozzle_speed), m_j, rho_j, s.jet_p, e_j, h, id++,
                                  ParticleKind::inlet, 1);
                 } else {
-                    n = p.append(x, Vec<3>::Zero(), m_a, rho_a, s.ambient_p, e_a, h, id++,
-                                 inside ? ParticleKind::fluid : ParticleKind::boundary, 0);
+                    const double rho_a = s.ambient_rho_at(x[2]), p_a = s.ambient_p_at(x[2]);
+                    n = p.append(x, Vec<3>::Zero(), rho_a * dx * dx * dx, rho_a, p_a, eos.internal_energy(rho_a, p_a), h,
+                                 id++, inside ? ParticleKind::fluid : ParticleKind::boundary, 0);
                 }
                 p.c[n] = eos.sound_speed(p.rho[n], p.p[n]);
             }

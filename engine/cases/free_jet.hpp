@@ -2,6 +2,7 @@
 // The 3D free jet of Section 4.4: a box of ambient air at rest, a velocity inlet (a circle at the
 // centre of the bottom face), a no-slip adiabatic wall on the rest of the bottom, and pressure
 // outlets on the other five faces. SI units.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -21,8 +22,12 @@ struct FreeJetSetup {
     double box_x = 64.0, box_y = 64.0, box_z = 128.0;  // x, y centred on the nozzle; z from the bottom
     double h_factor = 0.9;
     bool jet_on = true;                    // false: ambient box with outlets only (tests)
+    double gravity = 0.0;                  // m/s^2 along -z; > 0: isothermal hydrostatic ambient
 
     double ambient_rho() const { return ambient_p / (gas_constant * ambient_T); }
+    // Ambient pressure and density at height z: p_a exp(-g z / (R T_a)) (isothermal hydrostatics).
+    double ambient_p_at(double z) const { return ambient_p * std::exp(-gravity * z / (gas_constant * ambient_T)); }
+    double ambient_rho_at(double z) const { return ambient_p_at(z) / (gas_constant * ambient_T); }
     double jet_rho() const { return jet_p / (gas_constant * jet_T); }
     // Momentum-balance estimate of the head speed, v_j / (1 + sqrt(rho_a / rho_j)).
     double head_speed_estimate() const;

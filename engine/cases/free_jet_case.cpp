@@ -19,6 +19,7 @@ const io::Schema& free_jet_schema() {
         k.push_back(io::key("jet.p", KeyType::real, "101000", "pressure of the injected gas, Pa").greater_than(0.0));
         k.push_back(io::key("jet.T", KeyType::real, "273", "temperature of the injected gas, K").greater_than(0.0));
         k.push_back(io::key("jet.on", KeyType::boolean, "true", "false: ambient box with outlets and no inflow"));
+        k.push_back(io::key("gravity", KeyType::real, "0", "m/s^2 along -z; > 0: isothermal hydrostatic ambient p_a(z) at the outlets").at_least(0.0));
         k.push_back(io::key("nozzle.radius", KeyType::real, "8", "inlet radius, m").greater_than(0.0));
         k.push_back(io::key("nozzle.speed", KeyType::real, "500", "inlet velocity, m/s").greater_than(0.0));
         k.push_back(io::key("spacing", KeyType::real, std::nullopt, "particle spacing, m").greater_than(0.0));
@@ -49,6 +50,7 @@ FreeJetSetup free_jet_from_params(const io::Params& p) {
     s.box_y = p.real("box.y");
     s.box_z = p.real("box.z");
     s.h_factor = p.real("h_factor");
+    s.gravity = p.real("gravity");
     if (s.nozzle_radius < s.spacing) p.fail("nozzle.radius", "must be at least one particle spacing");
     if (2.0 * s.nozzle_radius >= std::min(s.box_x, s.box_y)) p.fail("nozzle.radius", "the nozzle must fit inside the bottom face");
     if (s.box_z < 4.0 * s.spacing) p.fail("box.z", "must hold at least four particle spacings");

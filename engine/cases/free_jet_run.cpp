@@ -34,13 +34,13 @@ void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
         if (d < best) best = d, centre = i;
     }
     if (centre == p.size()) return;
-    const double scale = p.rho[centre] / (p.m[centre] / std::pow(setup.spacing, 3));
+    const double scale = p.rho[centre] / (p.m[centre] / std::pow(setup.spacing, 3));  // m varies with z under gravity
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.kind[i] != ParticleKind::fluid) {
             p.rho[i] *= scale;
             p.h[i] = p.h[centre];
         }
-        p.p[i] = p.kind[i] == ParticleKind::inlet ? setup.jet_p : setup.ambient_p;
+        p.p[i] = p.kind[i] == ParticleKind::inlet ? setup.jet_p : setup.ambient_p_at(p.x[i][2]);
         p.e[i] = ctx.eos.internal_energy(p.rho[i], p.p[i]);
         p.c[i] = ctx.eos.sound_speed(p.rho[i], p.p[i]);
     }
@@ -77,6 +77,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     ctx.density = density_from_params(params);
     ctx.eos = IdealGas{ctx.scheme.gamma};
     ctx.cfl = params.real("cfl");
+    ctx.body_acceleration = Vec<3>(0.0, 0.0, -res.setup.gravity);
     JetBoundaries bc;
     bc.next_id = make_free_jet(res.setup, Context::kernel::support_factor, ctx.parts, ctx.box);
     bc.box = ctx.box;

@@ -51,6 +51,7 @@ struct StepContext {
     DensityParams density;
     double cfl = 0.3;
     std::uint64_t sort_interval = 16;  // steps between spatial sorts (0: never)
+    Vec<D> body_acceleration = Vec<D>::Zero();  // gravity on the fluid
     // Case-specific boundary conditions applied after each step (inlets, outlets, walls); may add
     // and remove particles.
     std::function<void(Particles<D>&)> boundaries;
@@ -126,7 +127,7 @@ struct StepContext {
     }
     // reads x, v, m, rho, p, c, h, id, grad_*, lists, dt; writes a, vhalf, dedt
     void stage_pair_forces() {
-        timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon()); });
+        timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration); });
     }
     // reads vhalf, a, dedt; writes x, v, e
     void stage_integrate() {

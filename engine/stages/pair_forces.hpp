@@ -76,7 +76,7 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const Box<D>& box
 
 template <int D, class Kernel>
 void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
-                 double dt, double eps) {
+                 double dt, double eps, const Vec<D>& body = Vec<D>::Zero()) {
     // The velocity that moves the particle: x* = v + f dt a with f = 0 (forward Euler),
     // 1 (symplectic Euler: the new velocity) or 1/2 (time-centred, eq. 25).
     const double f = cfg.integrator == Integrator::time_centred       ? 0.5
@@ -96,7 +96,7 @@ void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidat
             const auto& list = nb.list[i];
             pi.resize(list.size());
             sign.resize(list.size());
-            Vec<D> acc = Vec<D>::Zero();
+            Vec<D> acc = body;  // gravity: works on the kinetic energy only
             for (std::size_t k = 0; k < list.size(); ++k) {
                 const std::uint32_t j = list[k];
                 const bool right = parts.id[i] > parts.id[j];

@@ -43,6 +43,18 @@ TEST_CASE("free jet: a box of ambient air with outlets and no jet stays at rest"
     }
 }
 
+TEST_CASE("free jet: with gravity the ambient is hydrostatic and stays nearly at rest") {
+    const auto r = rsph::run_free_jet(jet_params({"scheme=rsph", "jet.on=false", "gravity=9.81", "t_end=0.02"}), {});
+    REQUIRE(r.failure.empty());
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < r.final_state.size(); ++i)
+        if (r.final_state.kind[i] == rsph::ParticleKind::fluid) vmax = std::max(vmax, r.final_state.v[i].norm());
+    MESSAGE("gravity 9.81: max |v| " << vmax << " m/s after " << r.time << " s");
+    // the discrete pressure gradient balances g to ~1.4 %: 0.003 m/s after 0.02 s (measured)
+    CHECK(vmax < 0.01);
+    CHECK(r.setup.ambient_p_at(1000.0) == doctest::Approx(101000.0 * std::exp(-9.81 * 1000.0 / (287.0 * 273.0))));
+}
+
 TEST_CASE("free jet: inlet mass flux, unique ids, outflow and wall") {
     const auto params = jet_params({"scheme=gsph", "t_end=0.05"});
     const auto r = rsph::run_free_jet(params, {});
