@@ -73,10 +73,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     res.setup = free_jet_from_params(params);
     using Context = StepContext<3>;
     Context ctx;
-    ctx.scheme = scheme_from_params(params);
-    ctx.density = density_from_params(params);
-    ctx.eos = IdealGas{ctx.scheme.gamma};
-    ctx.cfl = params.real("cfl");
+    configure_step(ctx, params);
     ctx.body_acceleration = Vec<3>(0.0, 0.0, -res.setup.gravity);
     JetBoundaries bc;
     bc.next_id = make_free_jet(res.setup, Context::kernel::support_factor, ctx.parts, ctx.box);

@@ -42,10 +42,7 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     res.setup = shock_tube_from_params(params);
     using Context = StepContext<1>;
     Context ctx;
-    ctx.scheme = scheme_from_params(params);
-    ctx.density = density_from_params(params);
-    ctx.eos = IdealGas{ctx.scheme.gamma};
-    ctx.cfl = params.real("cfl");
+    configure_step(ctx, params);
     ctx.parts = make_shock_tube(res.setup, Context::kernel::support_factor, ctx.box);
 
     std::optional<io::RunOutput> out;
