@@ -44,7 +44,7 @@ int report_failure(const fs::path& case_file, const std::string& failure, const 
 }
 
 int run_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out, int threads, bool quiet,
-                const fs::path& restart) {
+                const fs::path& restart, std::uint64_t progress_every) {
     const auto params = rsph::io::load_params(case_file, sets, schema_for);
     if (!restart.empty()) {
         if (params.string("case") != "free_jet")
@@ -60,6 +60,7 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
         if (!restart.empty()) jopt.restart = restart;
         jopt.threads = threads;
         jopt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
+        jopt.progress_every = progress_every;
         const auto r = rsph::run_free_jet(params, jopt);
         if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
         std::printf("%s: %s, %llu steps to t = %g s in %.1f s (%.3g particle-updates/s), %zu particles at the end\n",
@@ -74,6 +75,7 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
     opt.out = out;
     opt.threads = threads;
     opt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
+    opt.progress_every = progress_every;
     const auto r = rsph::run_shock_tube(params, opt);
     if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
     std::printf("%s: %s, %llu steps to t = %g in %.2f s; L1 rho %.6f v %.6f p %.6f e %.6f -> %s\n",
@@ -169,6 +171,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> sets;
     int threads = 0;
     bool quiet = false;
+    std::uint64_t progress_every = 100;
 
     auto* run = app.add_subcommand("run", "run a case file");
     run->add_option("case", case_file, "case file (YAML)")->required();
@@ -176,6 +179,8 @@ int main(int argc, char** argv) {
     run->add_option("--out", out, "output folder (default out/<case name>)");
     run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
     run->add_flag("--quiet", quiet, "no progress line");
+    run->add_option("--progress-every", progress_every, "steps between progress lines when stderr is not a terminal")
+        ->check(CLI::PositiveNumber);
     run->add_option("--restart", restart, "continue the run in DIR from its checkpoint.bin (free_jet), writing into DIR");
     run->footer(keys_help());
 
@@ -206,7 +211,7 @@ int main(int argc, char** argv) {
     const int nthreads = threads > 0 ? threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(nthreads));
     try {
-        if (*run) return run_command(case_file, sets, out, nthreads, quiet, restart);
+        if (*run) return run_command(case_file, sets, out, nthreads, quiet, restart, progress_every);
         if (*bench) {
             bopt.threads = nthreads;
             return rsph::app::bench_command(bopt);

@@ -156,7 +156,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     ctl.t_end = params.real("t_end");
     ctl.output_interval = params.real("output.interval");
     ctl.checkpoint_interval = params.real("checkpoint.interval");
-    Progress progress(opt.progress);
+    Progress progress(opt.progress, opt.progress_every);
     const auto t0 = std::chrono::steady_clock::now();
     try {
         run_loop(ctx, ctl, on_output, progress, on_checkpoint);

@@ -35,6 +35,7 @@ struct FreeJetOptions {
     std::optional<std::filesystem::path> out;
     std::optional<std::filesystem::path> restart;  // continue from this folder's checkpoint.bin
     Progress::Mode progress = Progress::Mode::off;
+    std::uint64_t progress_every = 100;  // steps between plain progress lines when not on a terminal
     int threads = 0;
 };
 

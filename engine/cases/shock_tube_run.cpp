@@ -57,7 +57,7 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     RunControl ctl;
     ctl.t_end = params.real("t_end");
     ctl.output_interval = params.real("output.interval");
-    Progress progress(opt.progress);
+    Progress progress(opt.progress, opt.progress_every);
 
     res.start = conserved_totals(ctx.parts);
     const auto t0 = std::chrono::steady_clock::now();

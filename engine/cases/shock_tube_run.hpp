@@ -30,6 +30,7 @@ struct ShockTubeResult {
 struct ShockTubeOptions {
     std::optional<std::filesystem::path> out;  // none: no files (convergence levels, tests)
     Progress::Mode progress = Progress::Mode::off;
+    std::uint64_t progress_every = 100;  // steps between plain progress lines when not on a terminal
     int threads = 0;  // only recorded; the caller sets the TBB limit
 };
 
