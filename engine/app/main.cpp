@@ -54,13 +54,15 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
         out = restart;
     }
     if (out.empty()) out = default_out(case_file);
+    rsph::RunOptions opt;
+    opt.out = out;
+    opt.threads = threads;
+    opt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
+    opt.progress_every = progress_every;
     if (params.string("case") == "free_jet") {
         rsph::FreeJetOptions jopt;
-        jopt.out = out;
+        static_cast<rsph::RunOptions&>(jopt) = opt;
         if (!restart.empty()) jopt.restart = restart;
-        jopt.threads = threads;
-        jopt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
-        jopt.progress_every = progress_every;
         const auto r = rsph::run_free_jet(params, jopt);
         if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
         std::printf("%s: %s, %llu steps to t = %g s in %.1f s (%.3g particle-updates/s), %zu particles at the end\n",
@@ -71,11 +73,6 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
         for (const auto& f : r.front) std::printf("%10.4g %14.4g %22.4g\n", f.time, f.front, f.estimate);
         return 0;
     }
-    rsph::ShockTubeOptions opt;
-    opt.out = out;
-    opt.threads = threads;
-    opt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
-    opt.progress_every = progress_every;
     const auto r = rsph::run_shock_tube(params, opt);
     if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
     std::printf("%s: %s, %llu steps to t = %g in %.2f s; L1 rho %.6f v %.6f p %.6f e %.6f -> %s\n",

@@ -11,6 +11,7 @@
 #include "graph/step_context.hpp"
 #include "io/params.hpp"
 #include "io/progress.hpp"
+#include "io/run_options.hpp"
 
 namespace rsph {
 
@@ -31,12 +32,8 @@ struct FreeJetResult {
     std::string failure;
 };
 
-struct FreeJetOptions {
-    std::optional<std::filesystem::path> out;
+struct FreeJetOptions : RunOptions {
     std::optional<std::filesystem::path> restart;  // continue from this folder's checkpoint.bin
-    Progress::Mode progress = Progress::Mode::off;
-    std::uint64_t progress_every = 100;  // steps between plain progress lines when not on a terminal
-    int threads = 0;
 };
 
 FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt);

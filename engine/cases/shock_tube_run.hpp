@@ -11,6 +11,7 @@
 #include "graph/step_context.hpp"
 #include "io/params.hpp"
 #include "io/progress.hpp"
+#include "io/run_options.hpp"
 
 namespace rsph {
 
@@ -27,12 +28,7 @@ struct ShockTubeResult {
     std::string failure;  // empty on success
 };
 
-struct ShockTubeOptions {
-    std::optional<std::filesystem::path> out;  // none: no files (convergence levels, tests)
-    Progress::Mode progress = Progress::Mode::off;
-    std::uint64_t progress_every = 100;  // steps between plain progress lines when not on a terminal
-    int threads = 0;  // only recorded; the caller sets the TBB limit
-};
+using ShockTubeOptions = RunOptions;
 
 // Throws io::ParamError for inconsistent keys (before any output is written). A run that turns
 // non-physical returns with `failure` set, its last good snapshot on disk.
