@@ -42,6 +42,10 @@ struct Particles {
     std::vector<Vec<D>> grad_p;
     std::vector<Mat<D>> grad_v;  // grad_v(i, j) = d v_i / d x_j
 
+    // Bumped whenever particles are added, removed or reordered: index-based structures built
+    // before (neighbour lists) are then stale.
+    std::uint64_t generation = 0;
+
     std::size_t size() const { return x.size(); }
 
     template <class F>
@@ -52,6 +56,7 @@ struct Particles {
 
     void resize(std::size_t n) {
         for_each_array([n](auto& arr) { arr.resize(n); });
+        ++generation;
     }
 
     // Append one particle with its state; rates start at zero.
@@ -76,6 +81,7 @@ struct Particles {
         for (std::size_t i = 0; i < n; ++i)
             if (!remove[i]) keep.push_back(i);
         if (keep.size() == n) return 0;
+        ++generation;
         for_each_array([&keep](auto& arr) {
             for (std::size_t j = 0; j < keep.size(); ++j) arr[j] = arr[keep[j]];
             arr.resize(keep.size());

@@ -79,6 +79,7 @@ void spatial_sort(Particles<D>& p, double cell) {
         parallel_for(n, [&](std::size_t j) { sorted[j] = arr[order[j].index]; });
         arr.swap(sorted);
     });
+    ++p.generation;
 }
 
 }  // namespace rsph

@@ -51,6 +51,11 @@ struct StepContext {
     DensityParams density;
     double cfl = 0.3;
     std::uint64_t sort_interval = 16;  // steps between spatial sorts (0: never)
+    // Keep the neighbour candidates over steps while their skin covers the motion (see
+    // neighbours/candidates.hpp); false: query them afresh every step. Same results either way.
+    bool reuse_neighbours = true;
+    double rebuild_fraction = 0.05;  // rebuild all lists when more than this fraction was re-queried
+    std::size_t pair_block = pair_block_size;  // particles per block of the pair-once evaluation
     Vec<D> body_acceleration = Vec<D>::Zero();  // gravity on the fluid
     // Case-specific boundary conditions applied after each step (inlets, outlets, walls); may add
     // and remove particles.
@@ -66,9 +71,10 @@ struct StepContext {
 
     // per-step work data
     KdTree<D> tree;
-    NeighbourCandidates candidates;  // candidates until the pairs stage, interaction lists after it
+    NeighbourCandidates candidates;  // ascending candidate lists; every interacting pair is in both after the pairs stage
     NeighbourStats neighbour_stats;
     std::vector<double> vsig;  // per-particle signal speed, from the pairs stage
+    PairForceWork pair_work;   // scratch of the pair-force stage
     DensityDiagnostics density_diag;   // of the last density stage
     DensityDiagnostics density_total;  // summed over the run (max for iterations)
     StageTimers timers;
@@ -82,22 +88,33 @@ struct StepContext {
         timers.calls[static_cast<int>(s)] += 1;
     }
 
-    // reads x, h; writes tree, candidates (and, every sort_interval steps, the particle order)
+    std::size_t full_rebuilds = 0;  // neighbour stages that queried every particle
+    bool rebuild_next = true;
+
+    // reads x, h; writes tree, candidates (and, every sort_interval steps, the particle order).
+    // The candidates are rebuilt when the particles changed (added, removed, reordered), when the
+    // last density stage had to re-query many of them, or always if reuse_neighbours is off.
     void stage_neighbours() {
         timed(Stage::neighbours, [&] {
             if (sort_interval && step % sort_interval == 0) {
                 double hsum = 0.0;
                 for (double hi : parts.h) hsum += hi;
-                spatial_sort(parts, Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, parts.size()))));
+                // Cells of a quarter support: a run of consecutive particles is a compact clump.
+                spatial_sort(parts, 0.25 * Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, parts.size()))));
             }
-            tree.build(parts.x, box);
-            query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
+            if (!reuse_neighbours || rebuild_next || !candidates.valid_for(parts.generation)) {
+                tree.build(parts.x, box);
+                query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
+                ++full_rebuilds;
+                rebuild_next = false;
+            }
         });
     }
     // reads x, m, e, candidates; writes h, rho, p, c
     void stage_density() {
         timed(Stage::density, [&] {
             density_diag = summation_density<D, Kernel>(parts, box, tree, candidates, density, eos);
+            rebuild_next = static_cast<double>(density_diag.requeried) > rebuild_fraction * static_cast<double>(parts.size());
             density_total.requeried += density_diag.requeried;
             density_total.not_converged += density_diag.not_converged;
             density_total.evaluations += density_diag.evaluations;
@@ -105,11 +122,11 @@ struct StepContext {
         });
         prepared = true;
     }
-    // reads x, v, h, c, kind, candidates; turns candidates into interaction lists, writes vsig
+    // reads x, v, h, c, kind, candidates; completes the candidate lists with the extras, writes vsig
     void stage_pairs() {
         timed(Stage::pairs, [&] {
             reset_signal_speeds(parts, vsig);
-            neighbour_stats = finalise_neighbour_lists<D, Kernel>(parts, box, candidates, SignalSpeedVisitor<D>{parts, vsig});
+            neighbour_stats = find_interactions<D, Kernel>(parts, box, candidates, SignalSpeedVisitor<D>{parts, vsig});
         });
     }
     // reads h, vsig; writes dt
@@ -127,20 +144,22 @@ struct StepContext {
     }
     // reads x, v, m, rho, p, c, h, id, grad_*, lists, dt; writes a, vhalf, dedt
     void stage_pair_forces() {
-        timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration); });
+        timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work, pair_block); });
     }
     // reads vhalf, a, dedt; writes x, v, e
     void stage_integrate() {
-        timed(Stage::integrate, [&] { integrate(parts, box, dt); });
+        timed(Stage::integrate, [&] { candidates.moved(integrate(parts, box, dt)); });
         time += dt;
         ++step;
         prepared = false;
     }
 
-    // reads and writes whatever the case's boundary conditions need
+    // reads and writes whatever the case's boundary conditions need. They may move particles
+    // outside the integrator (reflection at a wall), so the neighbour lists are rebuilt after them.
     void stage_boundaries() {
         if (!boundaries) return;
         timed(Stage::boundaries, [&] { boundaries(parts); });
+        rebuild_next = true;
     }
 
     // Bring h, rho, p, c up to date with the positions (before output, or the first step).

@@ -59,6 +59,7 @@ public:
     }
 
     std::size_t size() const { return cloud_.x ? cloud_.x->size() : 0; }
+    const Box<D>& box() const { return box_; }
 
     // All indices j with |x_j - q| < radius (minimum image on periodic axes), in the tree's
     // (deterministic) traversal order, or sorted ascending where periodic images were searched.

@@ -1,12 +1,15 @@
 #pragma once
-// Interaction lists: after the density stage each particle's candidate list is turned, in place,
-// into its list of partners: every b != a with |x_ab| < support(max(h_a, h_b)), exactly once
-// (pairs of two prescribed, non-fluid particles excluded). Both particles of a pair list each other.
+// Interactions: the partners of a are the b != a in a's candidate list with
+// |x_ab| < support(max(h_a, h_b)), pairs of two prescribed (non-fluid) particles excluded. The
+// test is symmetric to the last bit (the minimum-image displacement is exactly antisymmetric), so
+// a and b agree on whether they interact; loops over partners apply it on the fly
+// (for_each_partner), and candidates that do not interact are skipped.
 //
-// a's candidates cover support(h_a) * margin. A partner b whose larger support reaches a while
-// a's candidate radius did not reach b (h_b well above h_a: shocks, contacts) is an "extra", found
-// from b's side and appended to a's list. Extras are sorted, so the lists, and every sum over
-// them, are the same for any thread count.
+// a's candidates cover support(h_a) (with the skin of candidates.hpp). A partner b whose larger
+// support reaches a while a's list does not hold b (h_b well above h_a: shocks, contacts) is an
+// "extra", found from b's side and inserted into a's list, so that every interacting pair is in
+// both lists. Lists stay ascending, so the loops over them, and every sum, are the same for any
+// thread count.
 #include <algorithm>
 #include <cstdint>
 #include <utility>
@@ -22,69 +25,68 @@
 namespace rsph {
 
 struct NeighbourStats {
-    std::size_t interactions = 0;  // sum of list lengths (2 x pairs)
-    std::size_t extras = 0;        // entries found only from the partner's side
+    std::size_t interactions = 0;  // partner entries over all particles (2 x pairs)
+    std::size_t extras = 0;        // entries inserted this step, found from the partner's side
 };
 
-// `visit(a, b, dx_ab, r)` is called for every entry of a's final list, from the task that owns a,
-// so a stage that needs each pair's geometry once (the signal speed) can ride on this pass.
+// f(j, dx, r) with dx = x_i - x_j (minimum image) and r = |dx|, for every partner j of i in
+// ascending j.
+template <int D, class Kernel, class F>
+void for_each_partner(const Particles<D>& parts, const Box<D>& box, const std::vector<std::uint32_t>& list,
+                      std::size_t i, F&& f) {
+    const bool i_fluid = parts.kind[i] == ParticleKind::fluid;
+    const double hi = parts.h[i];
+    const Vec<D> xi = parts.x[i];
+    for (const std::uint32_t j : list) {
+        if (j == i || (!i_fluid && parts.kind[j] != ParticleKind::fluid)) continue;
+        const Vec<D> dx = box.displacement(xi, parts.x[j]);
+        const double r = dx.norm();
+        if (!(r < Kernel::support(std::max(hi, parts.h[j])))) continue;
+        f(j, dx, r);
+    }
+}
+
+// `visit(a, b, dx_ab, r)` is called once for every partner b of every a (so a stage that needs
+// each pair's geometry, the signal speed, can ride on this pass).
 struct NoVisit {
     template <class... T>
     void operator()(const T&...) const {}
 };
 
+// The pass over all pairs after the density stage: counts interactions, finds and inserts the
+// extras (a's list then holds every partner of a).
 template <int D, class Kernel, class Visit = NoVisit>
-NeighbourStats finalise_neighbour_lists(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
-                                        Visit&& visit = {}) {
+NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
+                                 Visit&& visit = {}) {
     const std::size_t n = parts.size();
-    auto both_boundary = [&](std::size_t a, std::size_t b) {
-        return parts.kind[a] != ParticleKind::fluid && parts.kind[b] != ParticleKind::fluid;
-    };
-
-    // 1. extras (a <- b): b reaches a with its own support, a's candidates miss b.
     tbb::enumerable_thread_specific<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found;
+    tbb::enumerable_thread_specific<std::size_t> counted(0);
     parallel_for(n, [&](std::size_t b) {
-        const double support_b = Kernel::support(parts.h[b]);
-        for (std::uint32_t a : cand.list[b]) {
-            // Safely inside a's query radius (allowing for the tree's own rounding): a has b.
-            if (support_b < cand.radius[a] * (1.0 - 1e-9)) continue;
-            if (a == b || both_boundary(a, b)) continue;
-            if (!(box.displacement(parts.x[a], parts.x[b]).norm() < support_b)) continue;
+        std::size_t count = 0;
+        for_each_partner<D, Kernel>(parts, box, cand.list[b], b, [&](std::uint32_t a, const Vec<D>& dx, double r) {
+            visit(b, a, dx, r);
+            ++count;
+            if (r < cand.guaranteed(a)) return;  // a's list holds b
             const auto& la = cand.list[a];
-            if (std::find(la.begin(), la.end(), static_cast<std::uint32_t>(b)) == la.end())
+            if (!std::binary_search(la.begin(), la.end(), static_cast<std::uint32_t>(b)))
                 found.local().emplace_back(a, static_cast<std::uint32_t>(b));
-        }
+        });
+        counted.local() += count;
     });
     std::vector<std::pair<std::uint32_t, std::uint32_t>> extras;
     for (auto& v : found) extras.insert(extras.end(), v.begin(), v.end());
     std::sort(extras.begin(), extras.end());
-
-    // 2. filter each candidate list in place, then append its extras.
-    parallel_for(n, [&](std::size_t a) {
-        auto& l = cand.list[a];
-        std::size_t k = 0;
-        for (std::uint32_t b : l) {
-            if (b == a || both_boundary(a, b)) continue;
-            const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
-            const double r = dx.norm();
-            if (r < Kernel::support(std::max(parts.h[a], parts.h[b]))) {
-                l[k++] = b;
-                visit(a, b, dx, r);
-            }
-        }
-        l.resize(k);
-        auto first = std::lower_bound(extras.begin(), extras.end(), std::make_pair(static_cast<std::uint32_t>(a), 0u));
-        for (; first != extras.end() && first->first == a; ++first) {
-            const std::uint32_t b = first->second;
-            l.push_back(b);
-            const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
-            visit(a, b, dx, dx.norm());
-        }
-    });
+    for (const auto& [a, b] : extras) {
+        auto& la = cand.list[a];
+        la.insert(std::lower_bound(la.begin(), la.end(), b), b);
+        const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
+        visit(a, b, dx, dx.norm());
+    }
 
     NeighbourStats st;
     st.extras = extras.size();
-    for (std::size_t a = 0; a < n; ++a) st.interactions += cand.list[a].size();
+    st.interactions = extras.size();
+    for (std::size_t c : counted) st.interactions += c;
     return st;
 }
 

@@ -30,10 +30,15 @@ namespace rsph::riemann {
 
 class HllcSolution {
 public:
-    HllcSolution(const Primitive& L, const Primitive& R, double gamma) : L_(L), R_(R) {
-        const RoeAverage avg = roe_average(L, R, gamma);
-        const double cl = sound_speed(L, gamma);
-        const double cr = sound_speed(R, gamma);
+    HllcSolution(const Primitive& L, const Primitive& R, double gamma)
+        : HllcSolution(L, R, wave_inputs(L, gamma), wave_inputs(R, gamma), gamma) {}
+
+    // With the per-state inputs precomputed (bitwise the same solution).
+    HllcSolution(const Primitive& L, const Primitive& R, const WaveInputs& wl, const WaveInputs& wr, double gamma)
+        : L_(L), R_(R) {
+        const RoeAverage avg = roe_average(L, R, wl, wr, gamma);
+        const double cl = wl.c;
+        const double cr = wr.c;
         s_l_ = std::min(L.u - cl, avg.u - avg.c);
         s_r_ = std::max(R.u + cr, avg.u + avg.c);
 
@@ -53,9 +58,8 @@ public:
         const double p_hllc = 0.5 * ((L.p + ml * (sm - L.u)) + (R.p + mr * (sm - R.u)));
         clamped_ = !(p_hllc > 0.0);
         p_ = clamped_ ? 0.0 : p_hllc;
-
-        rho_l_ = ml / (s_l_ - sm);  // = rho_L (S_L - u_L)/(S_L - S_M): mass conservation across S_L
-        rho_r_ = mr / (s_r_ - sm);
+        m_l_ = ml;
+        m_r_ = mr;
     }
 
     StarState star() const { return {p_, s_m_}; }
@@ -64,13 +68,20 @@ public:
     double S_L() const { return s_l_; }
     double S_M() const { return s_m_; }
     double S_R() const { return s_r_; }
-    double rho_star_left() const { return rho_l_; }
-    double rho_star_right() const { return rho_r_; }
+    // rho_L (S_L - u_L)/(S_L - S_M): mass conservation across S_L (and likewise across S_R).
+    double rho_star_left() const { return m_l_ / (s_l_ - s_m_); }
+    double rho_star_right() const { return m_r_ / (s_r_ - s_m_); }
 
     Primitive sample(double xi) const {
         if (xi <= s_l_) return L_;
         if (xi >= s_r_) return R_;
-        return {xi <= s_m_ ? rho_l_ : rho_r_, s_m_, p_};
+        return {xi <= s_m_ ? rho_star_left() : rho_star_right(), s_m_, p_};
+    }
+    // Pressure and velocity only of sample(xi) (what the pair forces use; no star density).
+    StarState sample_pu(double xi) const {
+        if (xi <= s_l_) return {L_.p, L_.u};
+        if (xi >= s_r_) return {R_.p, R_.u};
+        return {p_, s_m_};
     }
 
 private:
@@ -78,7 +89,7 @@ private:
     bool clamped_ = false;
     double s_l_ = 0.0, s_m_ = 0.0, s_r_ = 0.0;
     double p_ = 0.0;
-    double rho_l_ = 0.0, rho_r_ = 0.0;
+    double m_l_ = 0.0, m_r_ = 0.0;  // mass fluxes through S_L and S_R
 };
 
 }  // namespace rsph::riemann

@@ -37,15 +37,32 @@ struct RoeAverage {
 //   (gamma-1)(H~ - u~^2/2) = (sL cL^2 + sR cR^2)/(sL + sR) + (gamma-1)/2 sL sR/(sL + sR)^2 (uR - uL)^2,
 // (sK = sqrt(rho_K)): algebraically the same, but free of the cancellation in H~ - u~^2/2, always
 // positive, and Galilean invariant to round-off.
-inline RoeAverage roe_average(const Primitive& L, const Primitive& R, double gamma) {
-    const double sl = std::sqrt(L.rho);
-    const double sr = std::sqrt(R.rho);
+// Per-state inputs of the wave-speed estimates: sqrt(rho), c^2 = gamma p / rho and c. A particle
+// takes part in ~80 pairs, so the pair loops compute these once per particle (same expressions,
+// hence bitwise the same results as computing them per pair).
+struct WaveInputs {
+    double sqrt_rho;
+    double c2;
+    double c;
+};
+
+inline WaveInputs wave_inputs(const Primitive& w, double gamma) {
+    const double c2 = gamma * w.p / w.rho;
+    return {std::sqrt(w.rho), c2, std::sqrt(c2)};
+}
+
+inline RoeAverage roe_average(const Primitive& L, const Primitive& R, const WaveInputs& wl, const WaveInputs& wr,
+                              double gamma) {
+    const double sl = wl.sqrt_rho;
+    const double sr = wr.sqrt_rho;
     const double s = sl + sr;
     const double du = R.u - L.u;
-    const double cl2 = gamma * L.p / L.rho;
-    const double cr2 = gamma * R.p / R.rho;
-    const double c2 = (sl * cl2 + sr * cr2) / s + 0.5 * (gamma - 1.0) * (sl * sr / (s * s)) * (du * du);
+    const double c2 = (sl * wl.c2 + sr * wr.c2) / s + 0.5 * (gamma - 1.0) * (sl * sr / (s * s)) * (du * du);
     return {sl * sr, (sl * L.u + sr * R.u) / s, c2, std::sqrt(c2)};
+}
+
+inline RoeAverage roe_average(const Primitive& L, const Primitive& R, double gamma) {
+    return roe_average(L, R, wave_inputs(L, gamma), wave_inputs(R, gamma), gamma);
 }
 
 class RoeSolution {

@@ -48,4 +48,20 @@ inline Primitive sample_solution(SolverKind kind, const Primitive& L, const Prim
     return HllcSolution(L, R, gamma).sample(xi);  // unreachable for valid enumerators
 }
 
+// The same with the per-state wave inputs precomputed: HLLC uses them (bitwise the same result),
+// the other solvers do not need them.
+inline StarState star_state(SolverKind kind, const Primitive& L, const Primitive& R, const WaveInputs& wl,
+                            const WaveInputs& wr, double gamma) {
+    if (kind == SolverKind::hllc) return HllcSolution(L, R, wl, wr, gamma).star();
+    return star_state(kind, L, R, gamma);
+}
+
+// Pressure and velocity of the solution at xi, with precomputed wave inputs.
+inline StarState sample_pu(SolverKind kind, const Primitive& L, const Primitive& R, const WaveInputs& wl,
+                           const WaveInputs& wr, double gamma, double xi) {
+    if (kind == SolverKind::hllc) return HllcSolution(L, R, wl, wr, gamma).sample_pu(xi);
+    const Primitive w = sample_solution(kind, L, R, gamma, xi);
+    return {w.p, w.u};
+}
+
 }  // namespace rsph::riemann

@@ -12,14 +12,19 @@
 
 namespace rsph {
 
-inline riemann::StarState gsph_star_state(riemann::Primitive L, riemann::Primitive R, double gamma,
-                                          riemann::SolverKind solver) {
+inline riemann::StarState gsph_star_state(riemann::Primitive L, riemann::Primitive R, const riemann::WaveInputs& wl,
+                                          const riemann::WaveInputs& wr, double gamma, riemann::SolverKind solver) {
     const double ubar = 0.5 * (L.u + R.u);
     L.u -= ubar;
     R.u -= ubar;
-    riemann::StarState s = riemann::star_state(solver, L, R, gamma);
+    riemann::StarState s = riemann::star_state(solver, L, R, wl, wr, gamma);
     s.u += ubar;
     return s;
+}
+
+inline riemann::StarState gsph_star_state(riemann::Primitive L, riemann::Primitive R, double gamma,
+                                          riemann::SolverKind solver) {
+    return gsph_star_state(L, R, riemann::wave_inputs(L, gamma), riemann::wave_inputs(R, gamma), gamma, solver);
 }
 
 // Monotonicity limiter for the piecewise-linear states (GSPH order 2): the particle's own slope

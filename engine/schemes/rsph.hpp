@@ -8,15 +8,21 @@
 
 namespace rsph {
 
-inline riemann::StarState rsph_sampled_state(riemann::Primitive L, riemann::Primitive R, double gamma,
-                                             riemann::SolverKind solver, double r, double dt,
-                                             double eps) {
+inline riemann::StarState rsph_sampled_state(riemann::Primitive L, riemann::Primitive R, const riemann::WaveInputs& wl,
+                                             const riemann::WaveInputs& wr, double gamma, riemann::SolverKind solver,
+                                             double r, double dt, double eps) {
     const double ubar = 0.5 * (L.u + R.u);
     L.u -= ubar;
     R.u -= ubar;
     const double xi = eps * r / (2.0 * dt);
-    const riemann::Primitive w = riemann::sample_solution(solver, L, R, gamma, xi);
+    const riemann::StarState w = riemann::sample_pu(solver, L, R, wl, wr, gamma, xi);
     return {w.p, w.u + ubar};
+}
+
+inline riemann::StarState rsph_sampled_state(riemann::Primitive L, riemann::Primitive R, double gamma,
+                                             riemann::SolverKind solver, double r, double dt, double eps) {
+    return rsph_sampled_state(L, R, riemann::wave_inputs(L, gamma), riemann::wave_inputs(R, gamma), gamma, solver, r,
+                              dt, eps);
 }
 
 }  // namespace rsph

@@ -3,6 +3,8 @@
 //   h_a = h_factor * (m_a / rho_a)^(1/d),   rho_a = sum_b m_b W(|x_ab|, h_a)
 // solved per particle by a safeguarded Newton iteration on h. Boundary particles keep their
 // prescribed state. Afterwards p and c follow from the equation of state.
+// The sums run over a's candidate list; entries beyond the support add exactly zero, so the result
+// does not depend on how much longer than needed the list is (neighbours/candidates.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -38,109 +40,143 @@ double h_from_density(double m, double rho, double h_factor) {
 }
 
 template <int D, class Kernel>
-DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, const KdTree<D>& tree,
+DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdTree<D>& tree,
                                      NeighbourCandidates& cand, const DensityParams& prm,
                                      const IdealGas& eos) {
     const std::size_t n = parts.size();
     std::vector<std::uint8_t> requeried(n, 0), failed(n, 0);
     std::vector<int> iterations(n, 0);
+    // > 0: the radius particle a's list must cover before it can be solved (its list is re-queried)
+    std::vector<double> need(n, 0.0);
     const double hf_d = std::pow(prm.h_factor, D);
     constexpr double bracket_tolerance = 1e-13;
     const double taylor_step = 0.1 * std::sqrt(prm.tolerance);
 
+    // Solve particle a from parts.h[a]; false (with need[a] set) if its list does not cover an
+    // iterate's support. The iteration only reads the list, so a re-run after a re-query repeats
+    // the same iterates.
+    auto solve = [&](std::size_t a, std::vector<double>& r) {
+        if (parts.kind[a] != ParticleKind::fluid) {  // prescribed state; its list must still cover h
+            if (Kernel::support(parts.h[a]) > cand.guaranteed(a)) {
+                need[a] = Kernel::support(parts.h[a]);
+                return false;
+            }
+            return true;
+        }
+        const double guaranteed = cand.guaranteed(a);
+        const auto& list = cand.list[a];
+        r.resize(list.size());
+        for (std::size_t k = 0; k < r.size(); ++k) r[k] = box.displacement(parts.x[a], parts.x[list[k]]).norm();
+        const double ma = parts.m[a];
+        double h = parts.h[a];
+        double rho = 0.0;
+        double h_of_rho = h;  // the h that `rho` was summed with
+        // Bracket of the root of g(h) = rho(h) - m (h_factor/h)^d: g < 0 at lo, g > 0 at hi.
+        // The truncated kernel makes rho(h) jump where a neighbour crosses 3h, so the root can
+        // sit on a jump where |g| never falls below the tolerance; the bracket then closes on
+        // the jump and the iteration stops there.
+        // On a closed bracket the lower end is kept (the neighbour on the jump excluded), so that
+        // round-off in the positions cannot flip the choice (Galilean invariance test).
+        double lo = 0.0, hi = std::numeric_limits<double>::infinity(), rho_lo = 0.0;
+        bool converged = false;
+        int it = 0;
+        for (; it < prm.max_iterations; ++it) {
+            if (Kernel::support(h) > guaranteed) {
+                need[a] = Kernel::support(h);
+                return false;
+            }
+            double drho_dh = 0.0;
+            rho = 0.0;
+            for (std::size_t k = 0; k < r.size(); ++k) {
+                const double mb = parts.m[list[k]];
+                double w, dwdh;
+                Kernel::w_and_dw_dh(r[k], h, w, dwdh);
+                rho += mb * w;
+                drho_dh += mb * dwdh;
+            }
+            h_of_rho = h;
+            const double target = ma * hf_d / std::pow(h, D);  // density the current h asks for
+            const double g = rho - target;
+            if (std::abs(g) <= prm.tolerance * rho) {
+                converged = true;
+                break;
+            }
+            if (g < 0.0) {
+                lo = h;
+                rho_lo = rho;
+            } else {
+                hi = h;
+            }
+            if (hi - lo <= bracket_tolerance * h) {
+                h_of_rho = lo;
+                rho = rho_lo;
+                converged = true;
+                break;
+            }
+            const double dg = drho_dh + D * target / h;
+            double h_new = dg > 0.0 ? h - g / dg : h_from_density<D>(ma, rho, prm.h_factor);
+            // A Newton step this small leaves a residual of order (dh/h)^2 << tolerance: take it
+            // with the linearised density instead of one more sum, unless a neighbour crosses
+            // the kernel's cut-off on the way (rho jumps there).
+            if (dg > 0.0 && std::abs(h_new - h) <= taylor_step * h) {
+                const double r_lo = Kernel::support(std::min(h, h_new)), r_hi = Kernel::support(std::max(h, h_new));
+                if (r_hi > guaranteed) {  // the crossing test needs every neighbour out to r_hi
+                    need[a] = r_hi;
+                    return false;
+                }
+                bool crosses = false;
+                for (const double rk : r) crosses = crosses || (rk >= r_lo && rk <= r_hi);
+                if (!crosses) {
+                    rho += drho_dh * (h_new - h);
+                    h_of_rho = h_new;
+                    converged = true;
+                    break;
+                }
+            }
+            h_new = std::clamp(h_new, 0.7 * h, 1.3 * h);  // safeguard: bounded steps
+            if (!(h_new > lo && h_new < hi)) h_new = std::isfinite(hi) ? 0.5 * (lo + hi) : h_new;
+            h = h_new;
+        }
+        iterations[a] = it;
+        failed[a] = converged ? 0 : 1;
+        parts.h[a] = h_of_rho;  // consistent with rho even if the iteration did not converge
+        parts.rho[a] = rho;
+        parts.p[a] = eos.pressure(rho, parts.e[a]);
+        parts.c[a] = eos.sound_speed(rho, parts.p[a]);
+        return true;
+    };
+
     parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
         std::vector<double> r;
-        for (std::size_t a = begin; a < end; ++a) {
-            if (parts.kind[a] != ParticleKind::fluid) continue;
-            auto distances = [&] {
-                r.resize(cand.list[a].size());
-                for (std::size_t k = 0; k < r.size(); ++k)
-                    r[k] = box.displacement(parts.x[a], parts.x[cand.list[a][k]]).norm();
-            };
-            distances();
-            const double ma = parts.m[a];
-            double h = parts.h[a];
-            double rho = 0.0;
-            double h_of_rho = h;  // the h that `rho` was summed with
-            // Bracket of the root of g(h) = rho(h) - m (h_factor/h)^d: g < 0 at lo, g > 0 at hi.
-            // The truncated kernel makes rho(h) jump where a neighbour crosses 3h, so the root can
-            // sit on a jump where |g| never falls below the tolerance; the bracket then closes on
-            // the jump and the iteration stops there.
-            // On a closed bracket the lower end is kept (the neighbour on the jump excluded), so that
-            // round-off in the positions cannot flip the choice (Galilean invariance test).
-            double lo = 0.0, hi = std::numeric_limits<double>::infinity(), rho_lo = 0.0;
-            bool converged = false;
-            int it = 0;
-            for (; it < prm.max_iterations; ++it) {
-                if (Kernel::support(h) > cand.radius[a]) {
-                    cand.radius[a] = Kernel::support(h) * prm.search_margin;
-                    tree.radius_query(parts.x[a], cand.radius[a], cand.list[a]);
-                    distances();
-                    requeried[a] = 1;
-                }
-                double drho_dh = 0.0;
-                rho = 0.0;
-                for (std::size_t k = 0; k < r.size(); ++k) {
-                    const double mb = parts.m[cand.list[a][k]];
-                    double w, dwdh;
-                    Kernel::w_and_dw_dh(r[k], h, w, dwdh);
-                    rho += mb * w;
-                    drho_dh += mb * dwdh;
-                }
-                h_of_rho = h;
-                const double target = ma * hf_d / std::pow(h, D);  // density the current h asks for
-                const double g = rho - target;
-                if (std::abs(g) <= prm.tolerance * rho) {
-                    converged = true;
-                    break;
-                }
-                if (g < 0.0) {
-                    lo = h;
-                    rho_lo = rho;
-                } else {
-                    hi = h;
-                }
-                if (hi - lo <= bracket_tolerance * h) {
-                    h_of_rho = lo;
-                    rho = rho_lo;
-                    converged = true;
-                    break;
-                }
-                const double dg = drho_dh + D * target / h;
-                double h_new = dg > 0.0 ? h - g / dg : h_from_density<D>(ma, rho, prm.h_factor);
-                // A Newton step this small leaves a residual of order (dh/h)^2 << tolerance: take it
-                // with the linearised density instead of one more sum, unless a neighbour crosses
-                // the kernel's cut-off on the way (rho jumps there).
-                if (dg > 0.0 && std::abs(h_new - h) <= taylor_step * h) {
-                    const double r_lo = Kernel::support(std::min(h, h_new)), r_hi = Kernel::support(std::max(h, h_new));
-                    bool crosses = false;
-                    for (const double rk : r) crosses = crosses || (rk >= r_lo && rk <= r_hi);
-                    if (!crosses) {
-                        rho += drho_dh * (h_new - h);
-                        h_of_rho = h_new;
-                        converged = true;
-                        break;
-                    }
-                }
-                h_new = std::clamp(h_new, 0.7 * h, 1.3 * h);  // safeguard: bounded steps
-                if (!(h_new > lo && h_new < hi)) h_new = std::isfinite(hi) ? 0.5 * (lo + hi) : h_new;
-                h = h_new;
-            }
-            iterations[a] = it;
-            failed[a] = converged ? 0 : 1;
-            parts.h[a] = h_of_rho;  // consistent with rho even if the iteration did not converge
-            parts.rho[a] = rho;
-            parts.p[a] = eos.pressure(rho, parts.e[a]);
-            parts.c[a] = eos.sound_speed(rho, parts.p[a]);
-        }
+        for (std::size_t a = begin; a < end; ++a) solve(a, r);
     });
+    // Particles whose lists fell short: re-query them from a fresh tree and solve again (each
+    // round widens the lists, so this ends).
+    while (true) {
+        std::vector<std::uint32_t> redo;
+        for (std::size_t a = 0; a < n; ++a)
+            if (need[a] > 0.0) redo.push_back(static_cast<std::uint32_t>(a));
+        if (redo.empty()) break;
+        refresh_tree(tree, parts.x, box, cand);
+        parallel_for_chunks(redo.size(), [&](std::size_t begin, std::size_t end) {
+            std::vector<double> r;
+            for (std::size_t k = begin; k < end; ++k) {
+                const std::size_t a = redo[k];
+                const double radius = std::max(need[a], Kernel::support(parts.h[a])) * prm.search_margin;
+                need[a] = 0.0;
+                requery(tree, parts.x, a, radius, cand);
+                requeried[a] = 1;
+                solve(a, r);
+            }
+        });
+    }
 
     DensityDiagnostics diag;
     for (std::size_t a = 0; a < n; ++a) {
         diag.requeried += requeried[a];
         diag.not_converged += failed[a];
         diag.max_iterations_used = std::max(diag.max_iterations_used, iterations[a]);
-        diag.evaluations += static_cast<std::size_t>(iterations[a]) + 1;
+        if (parts.kind[a] == ParticleKind::fluid) diag.evaluations += static_cast<std::size_t>(iterations[a]) + 1;
     }
     return diag;
 }

@@ -6,6 +6,7 @@
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
 #include "neighbours/candidates.hpp"
+#include "neighbours/neighbour_lists.hpp"
 
 namespace rsph {
 
@@ -15,15 +16,13 @@ void primitive_gradients(Particles<D>& parts, const Box<D>& box, const Neighbour
         Vec<D> gr = Vec<D>::Zero(), gp = Vec<D>::Zero();
         Mat<D> gv = Mat<D>::Zero();
         if (parts.kind[i] == ParticleKind::fluid) {
-            for (const std::uint32_t j : nb.list[i]) {
-                const Vec<D> dx = box.displacement(parts.x[i], parts.x[j]);
-                const double r = dx.norm();
+            for_each_partner<D, Kernel>(parts, box, nb.list[i], i, [&](std::uint32_t j, const Vec<D>& dx, double r) {
                 const Vec<D> gw = Kernel::dw_dr(r, parts.h[i]) / r * dx;
                 const double vol = parts.m[j] / parts.rho[j];
                 gr += vol * (parts.rho[j] - parts.rho[i]) * gw;
                 gp += vol * (parts.p[j] - parts.p[i]) * gw;
                 gv += vol * (parts.v[j] - parts.v[i]) * gw.transpose();
-            }
+            });
         }
         parts.grad_rho[i] = gr;
         parts.grad_p[i] = gp;

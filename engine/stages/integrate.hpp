@@ -8,17 +8,18 @@
 
 namespace rsph {
 
+// Returns the largest displacement of any particle (for the neighbour lists' skin).
 template <int D>
-void integrate(Particles<D>& parts, const Box<D>& box, double dt) {
-    parallel_for(parts.size(), [&](std::size_t i) {
+double integrate(Particles<D>& parts, const Box<D>& box, double dt) {
+    return parallel_max(parts.size(), [&](std::size_t i) {
+        const Vec<D> dx = dt * (parts.kind[i] == ParticleKind::fluid ? parts.vhalf[i] : parts.v[i]);
+        parts.x[i] += dx;
         if (parts.kind[i] == ParticleKind::fluid) {
-            parts.x[i] += dt * parts.vhalf[i];
             parts.v[i] += dt * parts.a[i];
             parts.e[i] += dt * parts.dedt[i];
-        } else {
-            parts.x[i] += dt * parts.v[i];
         }
         if (box.any_periodic()) parts.x[i] = box.wrap(parts.x[i]);
+        return dx.norm();
     });
 }
 

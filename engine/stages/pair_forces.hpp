@@ -2,10 +2,18 @@
 // Pair forces: each particle gathers over its partners. A pair's interaction is a pure function of
 // the pair taken in canonical order (left = lower ID = b, right = higher ID = a, axis from b to a,
 // eq. 26), so both particles of a pair compute bitwise the same numbers: momentum (and, with the
-// time-centred update, energy) is conserved to round-off, and no per-pair storage is needed.
+// time-centred update, energy) is conserved to round-off.
+//
+// Each pair is evaluated once where both particles lie in the same block of consecutive
+// (spatially sorted) particles: the lower one computes it and leaves it in the higher one's inbox,
+// which the higher one reads in list order (lists are ascending, so deliveries arrive in the
+// order they are read). Pairs across blocks are evaluated from both sides. Either way a particle
+// sums bitwise the same numbers in the same order, so the result does not depend on the blocks
+// or the thread count; only the work does (about half the Riemann solves and kernel exps).
 //   acceleration: eq. (10) / eq. (23)
 //   time-centred velocity: eq. (25), x*_a = v_a + dt/2 a_a (or v_a + dt a_a, or v_a)
 //   energy rate: eq. (11) (SPH) / eq. (24) (GSPH, RSPH)
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -13,6 +21,7 @@
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
 #include "neighbours/candidates.hpp"
+#include "neighbours/neighbour_lists.hpp"
 #include "riemann/primitive.hpp"
 #include "schemes/gsph.hpp"
 #include "schemes/rsph.hpp"
@@ -35,13 +44,29 @@ AxisSlopes axis_slopes(const Particles<D>& parts, std::size_t i, const Vec<D>& a
     return {parts.grad_rho[i].dot(axis), axis.dot(parts.grad_v[i] * axis), parts.grad_p[i].dot(axis)};
 }
 
-// The interaction of the pair (b = left, a = right); callers pass the canonical order.
+// Whether the pair states are the particle states themselves, so that the per-particle wave inputs
+// of the Riemann solver can be computed once per particle (everything but GSPH order 2).
+inline bool pair_states_are_particle_states(const SchemeConfig& cfg) {
+    return cfg.kind != SchemeKind::sph && !(cfg.kind == SchemeKind::gsph && cfg.gsph.order == 2);
+}
+
+// sqrt(rho), c^2, c of every particle for the Riemann solvers (see riemann::WaveInputs).
+template <int D>
+void compute_wave_inputs(const Particles<D>& parts, double gamma, std::vector<riemann::WaveInputs>& waves) {
+    waves.resize(parts.size());
+    parallel_for(parts.size(), [&](std::size_t i) {
+        waves[i] = riemann::wave_inputs(riemann::Primitive{parts.rho[i], 0.0, parts.p[i]}, gamma);
+    });
+}
+
+// The interaction of the pair (b = left, a = right); callers pass the canonical order and
+// dx = x_a - x_b (minimum image), r = |dx|.
+// `waves`: per-particle wave inputs where pair_states_are_particle_states(cfg), else null.
 template <int D, class Kernel>
-PairInteraction<D> pair_interaction(const Particles<D>& parts, const Box<D>& box, const SchemeConfig& cfg, double dt,
-                                    double eps, std::uint32_t b, std::uint32_t a) {
+PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfig& cfg, double dt, double eps,
+                                    std::uint32_t b, std::uint32_t a, const Vec<D>& dx, double r,
+                                    const riemann::WaveInputs* waves = nullptr) {
     PairInteraction<D> out;
-    const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
-    const double r = dx.norm();
     out.axis = dx / r;
     if (cfg.kind == SchemeKind::sph) {
         const double vx = (parts.v[a] - parts.v[b]).dot(dx);
@@ -57,7 +82,11 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const Box<D>& box
     riemann::Primitive L{parts.rho[b], parts.v[b].dot(out.axis), parts.p[b]};
     riemann::Primitive R{parts.rho[a], parts.v[a].dot(out.axis), parts.p[a]};
     riemann::StarState s;
-    if (cfg.kind == SchemeKind::gsph) {
+    if (waves) {
+        s = cfg.kind == SchemeKind::gsph
+                ? gsph_star_state(L, R, waves[b], waves[a], cfg.gamma, cfg.solver)
+                : rsph_sampled_state(L, R, waves[b], waves[a], cfg.gamma, cfg.solver, r, dt, eps);
+    } else if (cfg.kind == SchemeKind::gsph) {
         if (cfg.gsph.order == 2)
             linear_interface_states(L, R, axis_slopes(parts, b, out.axis), axis_slopes(parts, a, out.axis), r);
         s = gsph_star_state(L, R, cfg.gamma, cfg.solver);
@@ -74,50 +103,110 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const Box<D>& box
     return out;
 }
 
+// Scratch space of the pair-force stage, kept between steps.
+struct PairForceWork {
+    std::vector<riemann::WaveInputs> waves;
+};
+
+// Particles per block of the pair-once evaluation: large enough that most pairs fall inside one
+// block, small enough that a block's inbox (~40 pairs per particle) stays in cache.
+inline constexpr std::size_t pair_block_size = 2048;
+
+namespace detail {
+
+// What the higher particle of an in-block pair needs besides the axis (which it recomputes
+// bitwise from its own displacement).
+struct PairValue {
+    double coef, ustar, viscosity, dw;
+};
+
+template <int D>
+struct PairEntry {
+    std::uint32_t j;
+    double sign;  // +1: this particle is the right one of the pair
+    Vec<D> axis;
+    PairValue value;
+};
+
+template <int D>
+struct PairBlockScratch {
+    std::vector<std::uint32_t> read, fill;  // per block particle: next slot to read / to fill
+    std::vector<PairValue> inbox;
+    std::vector<PairEntry<D>> entries;
+};
+
+}  // namespace detail
+
 template <int D, class Kernel>
 void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
-                 double dt, double eps, const Vec<D>& body = Vec<D>::Zero()) {
+                 double dt, double eps, const Vec<D>& body, PairForceWork& work,
+                 std::size_t block = pair_block_size) {
+    const riemann::WaveInputs* waves = nullptr;
+    if (pair_states_are_particle_states(cfg)) {
+        compute_wave_inputs(parts, cfg.gamma, work.waves);
+        waves = work.waves.data();
+    }
     // The velocity that moves the particle: x* = v + f dt a with f = 0 (forward Euler),
     // 1 (symplectic Euler: the new velocity) or 1/2 (time-centred, eq. 25).
     const double f = cfg.integrator == Integrator::time_centred       ? 0.5
                      : cfg.integrator == Integrator::symplectic_euler ? 1.0
                                                                       : 0.0;
     const bool sph = cfg.kind == SchemeKind::sph;
-    parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
-        std::vector<PairInteraction<D>> pi;
-        std::vector<double> sign;
-        for (std::size_t i = begin; i < end; ++i) {
-            if (parts.kind[i] != ParticleKind::fluid) {
+    auto is_fluid = [&](std::size_t i) { return parts.kind[i] == ParticleKind::fluid; };
+
+    parallel_for_blocks<detail::PairBlockScratch<D>>(parts.size(), block, [&](std::size_t b0, std::size_t b1,
+                                                                                   detail::PairBlockScratch<D>& w) {
+        // Inbox slots of j: at most one per entry of its list in [b0, j) (each pair is in both lists).
+        const std::size_t nb_block = b1 - b0;
+        w.read.resize(nb_block);
+        w.fill.resize(nb_block);
+        std::uint32_t slots = 0;
+        for (std::size_t j = b0; j < b1; ++j) {
+            const auto& l = nb.list[j];
+            const auto first = std::lower_bound(l.begin(), l.end(), static_cast<std::uint32_t>(b0));
+            const auto last = std::lower_bound(first, l.end(), static_cast<std::uint32_t>(j));
+            w.read[j - b0] = w.fill[j - b0] = slots;
+            slots += static_cast<std::uint32_t>(last - first);
+        }
+        w.inbox.resize(slots);
+
+        for (std::size_t i = b0; i < b1; ++i) {
+            if (!is_fluid(i)) {
                 parts.a[i].setZero();
                 parts.dedt[i] = 0.0;
                 parts.vhalf[i] = parts.v[i];
                 continue;
             }
-            const auto& list = nb.list[i];
-            pi.resize(list.size());
-            sign.resize(list.size());
+            const auto ii = static_cast<std::uint32_t>(i);
+            w.entries.clear();
             Vec<D> acc = body;  // gravity: works on the kinetic energy only
-            for (std::size_t k = 0; k < list.size(); ++k) {
-                const std::uint32_t j = list[k];
+            for_each_partner<D, Kernel>(parts, box, nb.list[i], i, [&](std::uint32_t j, const Vec<D>& dx, double r) {
                 const bool right = parts.id[i] > parts.id[j];
-                const auto ii = static_cast<std::uint32_t>(i);
-                pi[k] = right ? pair_interaction<D, Kernel>(parts, box, cfg, dt, eps, j, ii)
-                              : pair_interaction<D, Kernel>(parts, box, cfg, dt, eps, ii, j);
-                sign[k] = right ? 1.0 : -1.0;
-                acc -= (parts.m[j] * pi[k].coef * sign[k]) * pi[k].axis;
-            }
+                const Vec<D> dxc = right ? dx : Vec<D>(-dx);  // x_right - x_left, as the pair function sees it
+                detail::PairEntry<D> e{j, right ? 1.0 : -1.0, dxc / r, {}};
+                const bool in_block_partner = j >= b0 && j < b1 && is_fluid(j);
+                if (in_block_partner && j < i) {
+                    e.value = w.inbox[w.read[i - b0]++];  // computed by j, the lower one
+                } else {
+                    const PairInteraction<D> pi = right ? pair_interaction<D, Kernel>(parts, cfg, dt, eps, j, ii, dxc, r, waves)
+                                                        : pair_interaction<D, Kernel>(parts, cfg, dt, eps, ii, j, dxc, r, waves);
+                    e.value = {pi.coef, pi.ustar, pi.viscosity, pi.dw};
+                    if (in_block_partner) w.inbox[w.fill[j - b0]++] = e.value;
+                }
+                acc -= (parts.m[j] * e.value.coef * e.sign) * e.axis;
+                w.entries.push_back(e);
+            });
             const Vec<D> vstar = parts.v[i] + (f * dt) * acc;
             double de = 0.0;
-            for (std::size_t k = 0; k < list.size(); ++k) {
-                const std::uint32_t j = list[k];
-                const double s = sign[k];
+            for (const auto& e : w.entries) {
+                const std::uint32_t j = e.j;
                 if (sph) {
                     const SphSide si{parts.rho[i], parts.p[i], parts.c[i], parts.h[i]};
                     const SphSide sj{parts.rho[j], parts.p[j], parts.c[j], parts.h[j]};
-                    de += parts.m[j] * s * (parts.v[i] - parts.v[j]).dot(pi[k].axis) *
-                          sph_energy_factor(si, sj, pi[k].viscosity, pi[k].dw, cfg.sph.energy_form);
+                    de += parts.m[j] * e.sign * (parts.v[i] - parts.v[j]).dot(e.axis) *
+                          sph_energy_factor(si, sj, e.value.viscosity, e.value.dw, cfg.sph.energy_form);
                 } else {
-                    de -= parts.m[j] * pi[k].coef * s * (pi[k].ustar - vstar.dot(pi[k].axis));
+                    de -= parts.m[j] * e.value.coef * e.sign * (e.value.ustar - vstar.dot(e.axis));
                 }
             }
             parts.a[i] = acc;

@@ -16,6 +16,7 @@
 
 #include "core/box.hpp"
 #include "core/particles.hpp"
+#include "core/spatial_sort.hpp"
 #include "kernels/gaussian.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
@@ -131,12 +132,15 @@ std::vector<std::uint64_t> brute_pairs(const Box<D>& box, const Particles<D>& p)
     return out;  // ascending by construction
 }
 
+// sorted: particles in Morton order, so that the candidate query takes its per-group path;
+// unsorted, the groups are not compact and it queries particle by particle.
 template <int D>
-void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t seed) {
+void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t seed, bool sorted) {
     std::mt19937_64 rng(seed);
     const Box<D> box = make_box<D>(periodic_mask);
     const double h0 = pick_h0<D>(n, D == 3 ? 0.35 : 0.5);  // 3D: ~80 neighbours, not ~160
-    const auto parts = random_particles<D>(box, n, h0, 0.15, rng);
+    auto parts = random_particles<D>(box, n, h0, 0.15, rng);
+    if (sorted) spatial_sort(parts, 3.0 * h0);
     const auto want = brute_pairs(box, parts);
     REQUIRE(want.size() > n);
 
@@ -144,43 +148,74 @@ void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t s
     tree.build(parts.x, box);
     for (double margin : {1.0, 1.2}) {
         CAPTURE(margin);
+        tree.build(parts.x, box);
         NeighbourCandidates cand;
         query_candidates<D, GaussianKernel<D>>(tree, parts, margin, cand);
         REQUIRE(cand.list.size() == n);
         REQUIRE(cand.radius.size() == n);
-        std::size_t bad_lists = 0;
+        std::size_t bad_lists = 0, unsorted = 0, wrong_sets = 0;
         for (std::size_t i = 0; i < n; ++i) {
             CHECK(cand.radius[i] == GaussianKernel<D>::support(parts.h[i]) * margin);
-            auto l = cand.list[i];
-            std::sort(l.begin(), l.end());
+            const auto& l = cand.list[i];
+            if (!std::is_sorted(l.begin(), l.end())) ++unsorted;
             if (std::adjacent_find(l.begin(), l.end()) != l.end() || !std::binary_search(l.begin(), l.end(), i))
                 ++bad_lists;
+            if (l != brute_radius(box, parts.x, parts.x[i], cand.radius[i])) ++wrong_sets;
         }
         CHECK(bad_lists == 0);
+        CHECK(unsorted == 0);
+        CHECK(wrong_sets == 0);
 
-        const NeighbourStats st = finalise_neighbour_lists<D, GaussianKernel<D>>(parts, box, cand);
-        // Every pair appears in both lists, once, never with itself, never two boundary particles:
-        // the set of (min, max) keys from all lists is the brute-force set, each key exactly twice.
-        std::vector<std::uint64_t> got;
-        std::size_t self_entries = 0, boundary_pairs = 0, duplicates = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            auto l = cand.list[i];
-            std::sort(l.begin(), l.end());
-            if (std::adjacent_find(l.begin(), l.end()) != l.end()) ++duplicates;
-            for (std::uint32_t j : l) {
-                if (j == i) ++self_entries;
-                if (parts.kind[i] == ParticleKind::boundary && parts.kind[j] == ParticleKind::boundary) ++boundary_pairs;
-                got.push_back(pair_key(static_cast<std::uint32_t>(i), j));
+        // Every pair is found from both sides, once, never with itself, never two boundary
+        // particles: the set of (min, max) keys over all partners is the brute-force set, each
+        // key exactly twice.
+        auto check_partners = [&](const Particles<D>& ps, const std::vector<std::uint64_t>& expect) {
+            const NeighbourStats st = find_interactions<D, GaussianKernel<D>>(ps, box, cand);
+            std::vector<std::uint64_t> got;
+            std::size_t self_entries = 0, boundary_pairs = 0, unsorted_lists = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!std::is_sorted(cand.list[i].begin(), cand.list[i].end())) ++unsorted_lists;
+                for_each_partner<D, GaussianKernel<D>>(ps, box, cand.list[i], i, [&](std::uint32_t j, const Vec<D>&, double) {
+                    if (j == i) ++self_entries;
+                    if (ps.kind[i] == ParticleKind::boundary && ps.kind[j] == ParticleKind::boundary) ++boundary_pairs;
+                    got.push_back(pair_key(static_cast<std::uint32_t>(i), j));
+                });
             }
+            CHECK(st.interactions == got.size());
+            std::sort(got.begin(), got.end());
+            CHECK(self_entries == 0);
+            CHECK(boundary_pairs == 0);
+            CHECK(unsorted_lists == 0);
+            std::vector<std::uint64_t> twice;
+            for (auto k : expect) twice.insert(twice.end(), {k, k});
+            CHECK(got == twice);
+            return st;
+        };
+        const NeighbourStats st = check_partners(parts, want);
+
+        // The lists kept over a step: every particle moves by up to `step`; those whose lists no
+        // longer guarantee their support are re-queried (as the density stage does), the rest
+        // are reused, and the partners still equal brute force at the new positions.
+        auto moved = parts;
+        const double step = 0.05 * h0;
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            Vec<D> d;
+            for (int k = 0; k < D; ++k) d[k] = u(rng);
+            moved.x[i] = box.wrap(moved.x[i] + (step / std::sqrt(static_cast<double>(D))) * d);
         }
-        CHECK(st.interactions == got.size());
-        std::sort(got.begin(), got.end());
-        CHECK(self_entries == 0);
-        CHECK(boundary_pairs == 0);
-        CHECK(duplicates == 0);
-        std::vector<std::uint64_t> twice;
-        for (auto k : want) twice.insert(twice.end(), {k, k});
-        CHECK(got == twice);
+        cand.moved(step);
+        std::size_t requeried = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (GaussianKernel<D>::support(moved.h[i]) > cand.guaranteed(i)) {
+                refresh_tree(tree, moved.x, box, cand);
+                requery(tree, moved.x, i, GaussianKernel<D>::support(moved.h[i]) * margin, cand);
+                ++requeried;
+            }
+        if (margin == 1.0) CHECK(requeried == n);  // no skin: every list is re-queried
+        if (margin == 1.2) CHECK(requeried == 0);  // the skin covers the motion
+        check_partners(moved, brute_pairs(box, moved));
+        tree.build(parts.x, box);
         if (margin == 1.0) CHECK(st.extras > 0);  // variable h: some partners only reach from their side
     }
 }
@@ -203,17 +238,20 @@ TEST_CASE("neighbours: kd-tree radius query equals brute force") {
 }
 
 TEST_CASE("neighbours: interaction lists equal brute force, each pair in both lists once") {
-    for (std::uint32_t mask : {0u, 1u}) {
-        CAPTURE(mask);
-        check_pair_list<1>(mask, 3000, 41 + mask);
-    }
-    for (std::uint32_t mask : {0u, 3u}) {
-        CAPTURE(mask);
-        check_pair_list<2>(mask, 2500, 51 + mask);
-    }
-    for (std::uint32_t mask : {0u, 2u, 7u}) {
-        CAPTURE(mask);
-        check_pair_list<3>(mask, 3000, 61 + mask);
+    for (bool sorted : {false, true}) {
+        CAPTURE(sorted);
+        for (std::uint32_t mask : {0u, 1u}) {
+            CAPTURE(mask);
+            check_pair_list<1>(mask, 3000, 41 + mask, sorted);
+        }
+        for (std::uint32_t mask : {0u, 3u}) {
+            CAPTURE(mask);
+            check_pair_list<2>(mask, 2500, 51 + mask, sorted);
+        }
+        for (std::uint32_t mask : {0u, 2u, 7u}) {
+            CAPTURE(mask);
+            check_pair_list<3>(mask, 3000, 61 + mask, sorted);
+        }
     }
 }
 
@@ -224,15 +262,14 @@ TEST_CASE("neighbours: empty and single-particle sets") {
     tree.build(parts.x, box);
     NeighbourCandidates cand;
     query_candidates<2, GaussianKernel<2>>(tree, parts, 1.2, cand);
-    CHECK(finalise_neighbour_lists<2, GaussianKernel<2>>(parts, box, cand).interactions == 0);
+    CHECK(find_interactions<2, GaussianKernel<2>>(parts, box, cand).interactions == 0);
 
     parts.append(Vec<2>(0.1, 0.9), Vec<2>::Zero(), 1.0, 1.0, 1.0, 1.0, 0.05, 0, ParticleKind::fluid);
     tree.build(parts.x, box);
     query_candidates<2, GaussianKernel<2>>(tree, parts, 1.2, cand);
     REQUIRE(cand.list.size() == 1);
     CHECK(cand.list[0] == std::vector<std::uint32_t>{0});  // itself, once, despite the periodic images
-    CHECK(finalise_neighbour_lists<2, GaussianKernel<2>>(parts, box, cand).interactions == 0);
-    CHECK(cand.list[0].empty());
+    CHECK(find_interactions<2, GaussianKernel<2>>(parts, box, cand).interactions == 0);
 }
 
 TEST_CASE("box: minimum-image displacement is bitwise antisymmetric") {

@@ -23,6 +23,45 @@ const std::vector<std::vector<std::string>> all_schemes = {
     {"scheme=rsph"}, {"scheme=sph"}, {"scheme=gsph", "gsph.order=1"}, {"scheme=gsph", "gsph.order=2"},
     {"scheme=rsph", "riemann=exact"}, {"scheme=gsph", "riemann=roe"}};
 
+struct LatticeRun {
+    rsph::SchemeKind kind;
+    int threads;
+    int steps;
+    bool reuse = true;
+    std::size_t pair_block = rsph::pair_block_size;
+};
+
+// An 11^3 jittered periodic lattice with a density jump and random velocities (GSPH order 2).
+rsph::Particles<3> run_lattice(const LatticeRun& c, std::size_t* rebuilds = nullptr) {
+    tbb::global_control g(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(c.threads));
+    rsph::StepContext<3> ctx;
+    const int n = 11;
+    ctx.box.hi = rsph::Vec<3>::Constant(n);
+    ctx.box.periodic = {true, true, true};
+    ctx.scheme.kind = c.kind;
+    ctx.scheme.gsph.order = 2;
+    ctx.reuse_neighbours = c.reuse;
+    ctx.pair_block = c.pair_block;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> j(-0.15, 0.15);
+    std::uint64_t id = 0;
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b)
+            for (int k = 0; k < n; ++k) {
+                const double rho = a < n / 2 ? 1.0 : 0.5;
+                ctx.parts.append(rsph::Vec<3>(a + 0.5 + j(rng), b + 0.5 + j(rng), k + 0.5 + j(rng)),
+                                 rsph::Vec<3>(j(rng), j(rng), j(rng)), rho, rho, 1.0, 2.5 / rho,
+                                 ctx.density.h_factor, 1000 - id++, rsph::ParticleKind::fluid);
+            }
+    rsph::StepGraph<rsph::StepContext<3>> graph(ctx);
+    for (int s = 0; s < c.steps; ++s) {
+        ctx.dt_limit = 1.0;
+        graph.run_step();
+    }
+    if (rebuilds) *rebuilds = ctx.full_rebuilds;
+    return ctx.parts;
+}
+
 std::string join(const std::vector<std::string>& v) {
     std::string s;
     for (const auto& x : v) s += x + " ";
@@ -152,38 +191,34 @@ TEST_CASE("bitwise identical results with 1 and 2 threads") {
     }
     SUBCASE("3D jittered periodic lattice, 3 steps of each scheme") {
         for (auto kind : {rsph::SchemeKind::sph, rsph::SchemeKind::gsph, rsph::SchemeKind::rsph}) {
-            auto run = [kind](int threads) {
-                tbb::global_control g(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-                rsph::StepContext<3> ctx;
-                const int n = 11;
-                ctx.box.hi = rsph::Vec<3>::Constant(n);
-                ctx.box.periodic = {true, true, true};
-                ctx.scheme.kind = kind;
-                ctx.scheme.gsph.order = 2;
-                std::mt19937_64 rng(7);
-                std::uniform_real_distribution<double> j(-0.15, 0.15);
-                std::uint64_t id = 0;
-                for (int a = 0; a < n; ++a)
-                    for (int b = 0; b < n; ++b)
-                        for (int c = 0; c < n; ++c) {
-                            const double rho = a < n / 2 ? 1.0 : 0.5;
-                            ctx.parts.append(rsph::Vec<3>(a + 0.5 + j(rng), b + 0.5 + j(rng), c + 0.5 + j(rng)),
-                                             rsph::Vec<3>(j(rng), j(rng), j(rng)), rho, rho, 1.0, 2.5 / rho,
-                                             ctx.density.h_factor, 1000 - id++, rsph::ParticleKind::fluid);
-                        }
-                rsph::StepGraph<rsph::StepContext<3>> graph(ctx);
-                for (int s = 0; s < 3; ++s) {
-                    ctx.dt_limit = 1.0;
-                    graph.run_step();
-                }
-                return ctx.parts;
-            };
-            const auto one = run(1), two = run(2);
+            CAPTURE(static_cast<int>(kind));
+            const auto one = run_lattice({kind, 1, 3}), two = run_lattice({kind, 2, 3, true, 300});
             CHECK(one.x == two.x);
             CHECK(one.v == two.v);
             CHECK(one.e == two.e);
             CHECK(one.rho == two.rho);
         }
+    }
+}
+
+TEST_CASE("results do not depend on neighbour-list reuse or on the pair blocks") {
+    // Lists kept over steps (with the skin) or queried afresh each step, pairs evaluated once in
+    // blocks of 2048, 97 or 1 particles (1: every pair from both sides): bitwise the same run.
+    for (auto kind : {rsph::SchemeKind::sph, rsph::SchemeKind::gsph, rsph::SchemeKind::rsph}) {
+        CAPTURE(static_cast<int>(kind));
+        std::size_t rebuilds = 0;
+        const auto kept = run_lattice({kind, 2, 20, true, 2048}, &rebuilds);
+        const auto fresh = run_lattice({kind, 2, 20, false, 97});
+        const auto single = run_lattice({kind, 1, 20, true, 1});
+        CHECK(rebuilds >= 2);   // the first step and the spatial sort at step 16
+        CHECK(rebuilds <= 6);   // ... and otherwise the lists are kept
+        CHECK(kept.x == fresh.x);
+        CHECK(kept.v == fresh.v);
+        CHECK(kept.e == fresh.e);
+        CHECK(kept.h == fresh.h);
+        CHECK(kept.x == single.x);
+        CHECK(kept.v == single.v);
+        CHECK(kept.e == single.e);
     }
 }
 
