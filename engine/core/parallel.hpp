@@ -1,7 +1,8 @@
 #pragma once
-// The stages' view of parallelism: loops over independent items and exact reductions. Only this
-// file and graph/ include oneTBB. Every loop writes per-item results, and the only reductions
-// are min/max (exact in floating point), so results do not depend on the thread count.
+// The stages' view of parallelism: loops over independent items and exact reductions. Besides this
+// file and graph/, stages use oneTBB only for thread-local scratch and counters. Every loop writes
+// per-item results, and the only reductions are min/max and integer sums (exact), so results do
+// not depend on the thread count.
 #include <algorithm>
 #include <cstddef>
 #include <limits>

@@ -37,11 +37,6 @@ struct Particles {
     std::vector<double> dedt;  // internal-energy rate
     std::vector<Vec<D>> vhalf;  // time-centred velocity of eq. (25), used to move the particle
 
-    // GSPH order 2: SPH gradients of the primitive variables
-    std::vector<Vec<D>> grad_rho;
-    std::vector<Vec<D>> grad_p;
-    std::vector<Mat<D>> grad_v;  // grad_v(i, j) = d v_i / d x_j
-
     // Bumped whenever particles are added, removed or reordered: index-based structures built
     // before (neighbour lists) are then stale.
     std::uint64_t generation = 0;
@@ -51,7 +46,7 @@ struct Particles {
     template <class F>
     void for_each_array(F&& f) {
         f(x); f(v); f(m); f(rho); f(p); f(e); f(h); f(c); f(id); f(kind); f(origin);
-        f(a); f(dedt); f(vhalf); f(grad_rho); f(grad_p); f(grad_v);
+        f(a); f(dedt); f(vhalf);
     }
 
     void resize(std::size_t n) {
@@ -68,7 +63,6 @@ struct Particles {
         x[i] = pos; v[i] = vel; m[i] = mass; rho[i] = density; p[i] = pressure; e[i] = energy;
         h[i] = smoothing; c[i] = 0.0; id[i] = ident; kind[i] = k; origin[i] = orig;
         a[i].setZero(); dedt[i] = 0.0; vhalf[i] = vel;
-        grad_rho[i].setZero(); grad_p[i].setZero(); grad_v[i].setZero();
         return i;
     }
 

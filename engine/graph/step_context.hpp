@@ -75,6 +75,7 @@ struct StepContext {
     NeighbourStats neighbour_stats;
     std::vector<double> vsig;  // per-particle signal speed, from the pairs stage
     PairForceWork pair_work;   // scratch of the pair-force stage
+    PrimitiveGradients<D> gradients;  // GSPH order 2 only
     DensityDiagnostics density_diag;   // of the last density stage
     DensityDiagnostics density_total;  // summed over the run (max for iterations)
     StageTimers timers;
@@ -133,10 +134,11 @@ struct StepContext {
     void stage_timestep() {
         timed(Stage::timestep, [&] { dt = std::min(cfl_time_step(parts, vsig, cfl), dt_limit); });
     }
-    // reads x, v, m, rho, p, lists; writes grad_* (GSPH order 2 only)
+    bool uses_gradients() const { return scheme.kind == SchemeKind::gsph && scheme.gsph.order == 2; }
+    // reads x, v, m, rho, p, lists; writes gradients (GSPH order 2 only)
     void stage_gradients() {
-        if (scheme.kind != SchemeKind::gsph || scheme.gsph.order != 2) return;
-        timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, candidates); });
+        if (!uses_gradients()) return;
+        timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, candidates, gradients); });
     }
     // One epsilon per step (Sec. 3.2), a pure function of the step number so restarts repeat it.
     double sample_epsilon() const {
@@ -144,7 +146,8 @@ struct StepContext {
     }
     // reads x, v, m, rho, p, c, h, id, grad_*, lists, dt; writes a, vhalf, dedt
     void stage_pair_forces() {
-        timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work, pair_block); });
+        timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work,
+                                                                  uses_gradients() ? &gradients : nullptr, pair_block); });
     }
     // reads vhalf, a, dedt; writes x, v, e
     void stage_integrate() {

@@ -50,6 +50,15 @@ struct GaussianKernel {
         return -2.0 * q / h * norm() / hpow(h) * std::exp(-q * q);
     }
 
+    // dw_dr with the per-particle factors precomputed: inv_h = 1/h, factor = grad_factor(h).
+    // The same function to round-off, with no division; for loops where h is fixed per particle.
+    static double grad_factor(double h) { return -2.0 * norm() / (hpow(h) * h * h); }
+    static double dw_dr(double r, double inv_h, double factor) {
+        const double q = r * inv_h;
+        if (q > support_factor) return 0.0;
+        return factor * r * std::exp(-q * q);
+    }
+
     // w and d w / d h at fixed r together (one exp), for the Newton iteration on h.
     static void w_and_dw_dh(double r, double h, double& w_out, double& dwdh_out) {
         const double q = r / h;
@@ -59,6 +68,17 @@ struct GaussianKernel {
         }
         w_out = norm() / hpow(h) * std::exp(-q * q);
         dwdh_out = w_out * (2.0 * q * q - D) / h;
+    }
+
+    // The same with the per-h factors precomputed (inv_h = 1/h, w0 = norm()/h^D): no division.
+    static void w_and_dw_dh(double r, double inv_h, double w0, double& w_out, double& dwdh_out) {
+        const double q = r * inv_h;
+        if (q > support_factor) {
+            w_out = dwdh_out = 0.0;
+            return;
+        }
+        w_out = w0 * std::exp(-q * q);
+        dwdh_out = w_out * (2.0 * q * q - D) * inv_h;
     }
 
     // d w / d h at fixed r, for the Newton iteration on h.

@@ -119,8 +119,11 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
                     }
                     keep[q] = d2 < r2;
                 }
+                std::size_t count = 0;
+                for (std::size_t q = 0; q < m; ++q) count += keep[q];
                 auto& l = cand.list[i];
                 l.clear();
+                l.reserve(count);  // exactly, where it grows: lists are most of the memory
                 for (std::size_t q = 0; q < m; ++q)
                     if (keep[q]) l.push_back(near[q]);
             }
@@ -140,7 +143,9 @@ void refresh_tree(KdTree<D>& tree, const std::vector<Vec<D>>& x, const Box<D>& b
 template <int D>
 void requery(const KdTree<D>& tree, const std::vector<Vec<D>>& x, std::size_t a, double radius,
              NeighbourCandidates& cand) {
-    query_one(tree, x[a], radius, cand.list[a]);
+    auto& l = cand.list[a];
+    query_one(tree, x[a], radius, l);
+    if (l.capacity() > l.size() + l.size() / 8) l.shrink_to_fit();  // lists are most of the memory
     cand.radius[a] = radius;
     cand.drift_at_query[a] = cand.drift;
 }

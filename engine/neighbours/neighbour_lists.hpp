@@ -1,6 +1,6 @@
 #pragma once
 // Interactions: the partners of a are the b != a in a's candidate list with
-// |x_ab| < support(max(h_a, h_b)), pairs of two prescribed (non-fluid) particles excluded. The
+// |x_ab|^2 < support(max(h_a, h_b))^2, pairs of two prescribed (non-fluid) particles excluded. The
 // test is symmetric to the last bit (the minimum-image displacement is exactly antisymmetric), so
 // a and b agree on whether they interact; loops over partners apply it on the fly
 // (for_each_partner), and candidates that do not interact are skipped.
@@ -11,6 +11,7 @@
 // both lists. Lists stay ascending, so the loops over them, and every sum, are the same for any
 // thread count.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -40,9 +41,10 @@ void for_each_partner(const Particles<D>& parts, const Box<D>& box, const std::v
     for (const std::uint32_t j : list) {
         if (j == i || (!i_fluid && parts.kind[j] != ParticleKind::fluid)) continue;
         const Vec<D> dx = box.displacement(xi, parts.x[j]);
-        const double r = dx.norm();
-        if (!(r < Kernel::support(std::max(hi, parts.h[j])))) continue;
-        f(j, dx, r);
+        const double r2 = dx.squaredNorm();
+        const double s = Kernel::support(std::max(hi, parts.h[j]));
+        if (!(r2 < s * s)) continue;  // the square root only for partners
+        f(j, dx, std::sqrt(r2));
     }
 }
 
@@ -66,7 +68,9 @@ NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, N
         for_each_partner<D, Kernel>(parts, box, cand.list[b], b, [&](std::uint32_t a, const Vec<D>& dx, double r) {
             visit(b, a, dx, r);
             ++count;
-            if (r < cand.guaranteed(a)) return;  // a's list holds b
+            // a's list holds b if b is inside what it guarantees; that covers support(h_a) (the
+            // density stage sees to it), so only a partner with the larger h can be missing.
+            if (parts.h[a] >= parts.h[b] || r < cand.guaranteed(a)) return;
             const auto& la = cand.list[a];
             if (!std::binary_search(la.begin(), la.end(), static_cast<std::uint32_t>(b)))
                 found.local().emplace_back(a, static_cast<std::uint32_t>(b));
@@ -78,6 +82,7 @@ NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, N
     std::sort(extras.begin(), extras.end());
     for (const auto& [a, b] : extras) {
         auto& la = cand.list[a];
+        if (la.size() == la.capacity()) la.reserve(la.size() + la.size() / 16 + 1);  // not doubled
         la.insert(std::lower_bound(la.begin(), la.end(), b), b);
         const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
         visit(a, b, dx, dx.norm());

@@ -11,6 +11,8 @@
 #include <limits>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include "core/box.hpp"
 #include "core/eos.hpp"
 #include "core/parallel.hpp"
@@ -24,7 +26,7 @@ struct DensityParams {
     double h_factor = 0.9;      // h = h_factor (m/rho)^(1/d); see README "Smoothing length"
     double tolerance = 1e-10;   // relative residual of the h-rho relation
     int max_iterations = 60;
-    double search_margin = 1.1;  // candidate radius = margin * support(h)
+    double search_margin = 1.05; // candidate radius = margin * support(h)
 };
 
 struct DensityDiagnostics {
@@ -44,9 +46,13 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdT
                                      NeighbourCandidates& cand, const DensityParams& prm,
                                      const IdealGas& eos) {
     const std::size_t n = parts.size();
-    std::vector<std::uint8_t> requeried(n, 0), failed(n, 0);
-    std::vector<int> iterations(n, 0);
-    // > 0: the radius particle a's list must cover before it can be solved (its list is re-queried)
+    struct Counts {
+        std::size_t failed = 0, evaluations = 0;
+        int max_iterations = 0;
+    };
+    tbb::enumerable_thread_specific<Counts> counts;
+    // > 0: the radius particle a's list must cover before it can be solved (its list is re-queried);
+    // < 0: re-queried, solved
     std::vector<double> need(n, 0.0);
     const double hf_d = std::pow(prm.h_factor, D);
     constexpr double bracket_tolerance = 1e-13;
@@ -87,10 +93,11 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdT
             }
             double drho_dh = 0.0;
             rho = 0.0;
+            const double inv_h = 1.0 / h, w0 = Kernel::norm() / Kernel::hpow(h);
             for (std::size_t k = 0; k < r.size(); ++k) {
                 const double mb = parts.m[list[k]];
                 double w, dwdh;
-                Kernel::w_and_dw_dh(r[k], h, w, dwdh);
+                Kernel::w_and_dw_dh(r[k], inv_h, w0, w, dwdh);
                 rho += mb * w;
                 drho_dh += mb * dwdh;
             }
@@ -137,8 +144,10 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdT
             if (!(h_new > lo && h_new < hi)) h_new = std::isfinite(hi) ? 0.5 * (lo + hi) : h_new;
             h = h_new;
         }
-        iterations[a] = it;
-        failed[a] = converged ? 0 : 1;
+        Counts& c = counts.local();
+        c.max_iterations = std::max(c.max_iterations, it);
+        c.evaluations += static_cast<std::size_t>(it) + 1;
+        c.failed += converged ? 0 : 1;
         parts.h[a] = h_of_rho;  // consistent with rho even if the iteration did not converge
         parts.rho[a] = rho;
         parts.p[a] = eos.pressure(rho, parts.e[a]);
@@ -163,20 +172,21 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdT
             for (std::size_t k = begin; k < end; ++k) {
                 const std::size_t a = redo[k];
                 const double radius = std::max(need[a], Kernel::support(parts.h[a])) * prm.search_margin;
-                need[a] = 0.0;
+                need[a] = -1.0;
                 requery(tree, parts.x, a, radius, cand);
-                requeried[a] = 1;
                 solve(a, r);
             }
         });
     }
 
+    // Counts summed in any order: integers, so exact. A particle solved again after a re-query
+    // counts the sums of its last attempt.
     DensityDiagnostics diag;
-    for (std::size_t a = 0; a < n; ++a) {
-        diag.requeried += requeried[a];
-        diag.not_converged += failed[a];
-        diag.max_iterations_used = std::max(diag.max_iterations_used, iterations[a]);
-        if (parts.kind[a] == ParticleKind::fluid) diag.evaluations += static_cast<std::size_t>(iterations[a]) + 1;
+    diag.requeried = parallel_count(n, [&](std::size_t a) { return need[a] < 0.0 ? 1 : 0; });
+    for (const Counts& c : counts) {
+        diag.not_converged += c.failed;
+        diag.evaluations += c.evaluations;
+        diag.max_iterations_used = std::max(diag.max_iterations_used, c.max_iterations);
     }
     return diag;
 }

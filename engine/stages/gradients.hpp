@@ -2,6 +2,8 @@
 // SPH gradients of rho, p and v for GSPH order 2:
 //   grad f_a = sum_b (m_b / rho_b) (f_b - f_a) grad_a W(x_ab, h_a).
 // Boundary particles carry a uniform far-field state: their gradients are zero.
+#include <vector>
+
 #include "core/box.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
@@ -10,8 +12,21 @@
 
 namespace rsph {
 
+// Per-step work data of GSPH order 2 (recomputed every step, so not part of the particle state,
+// and not allocated by the other schemes).
+template <int D>
+struct PrimitiveGradients {
+    std::vector<Vec<D>> rho;
+    std::vector<Vec<D>> p;
+    std::vector<Mat<D>> v;  // v[i](j, k) = d v_j / d x_k
+};
+
 template <int D, class Kernel>
-void primitive_gradients(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb) {
+void primitive_gradients(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb,
+                         PrimitiveGradients<D>& grad) {
+    grad.rho.resize(parts.size());
+    grad.p.resize(parts.size());
+    grad.v.resize(parts.size());
     parallel_for(parts.size(), [&](std::size_t i) {
         Vec<D> gr = Vec<D>::Zero(), gp = Vec<D>::Zero();
         Mat<D> gv = Mat<D>::Zero();
@@ -24,9 +39,9 @@ void primitive_gradients(Particles<D>& parts, const Box<D>& box, const Neighbour
                 gv += vol * (parts.v[j] - parts.v[i]) * gw.transpose();
             });
         }
-        parts.grad_rho[i] = gr;
-        parts.grad_p[i] = gp;
-        parts.grad_v[i] = gv;
+        grad.rho[i] = gr;
+        grad.p[i] = gp;
+        grad.v[i] = gv;
     });
 }
 

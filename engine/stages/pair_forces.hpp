@@ -27,6 +27,7 @@
 #include "schemes/rsph.hpp"
 #include "schemes/scheme_config.hpp"
 #include "schemes/sph.hpp"
+#include "stages/gradients.hpp"
 
 namespace rsph {
 
@@ -40,8 +41,8 @@ struct PairInteraction {
 };
 
 template <int D>
-AxisSlopes axis_slopes(const Particles<D>& parts, std::size_t i, const Vec<D>& axis) {
-    return {parts.grad_rho[i].dot(axis), axis.dot(parts.grad_v[i] * axis), parts.grad_p[i].dot(axis)};
+AxisSlopes axis_slopes(const PrimitiveGradients<D>& grad, std::size_t i, const Vec<D>& axis) {
+    return {grad.rho[i].dot(axis), axis.dot(grad.v[i] * axis), grad.p[i].dot(axis)};
 }
 
 // Whether the pair states are the particle states themselves, so that the per-particle wave inputs
@@ -59,13 +60,31 @@ void compute_wave_inputs(const Particles<D>& parts, double gamma, std::vector<ri
     });
 }
 
+// Per-particle factors of eq. (23)'s kernel term, grad W(h_a)/rho_a^2 = r k_a exp(-(r/h_a)^2) x/r
+// (Kernel::dw_dr with precomputed factors), so the pair loop does no divisions for it.
+struct KernelTerm {
+    double inv_h;
+    double k;  // Kernel::grad_factor(h) / rho^2
+};
+
+template <int D, class Kernel>
+void compute_kernel_terms(const Particles<D>& parts, std::vector<KernelTerm>& terms) {
+    terms.resize(parts.size());
+    parallel_for(parts.size(), [&](std::size_t i) {
+        terms[i] = {1.0 / parts.h[i], Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i])};
+    });
+}
+
 // The interaction of the pair (b = left, a = right); callers pass the canonical order and
 // dx = x_a - x_b (minimum image), r = |dx|.
-// `waves`: per-particle wave inputs where pair_states_are_particle_states(cfg), else null.
+// `waves`: per-particle wave inputs where pair_states_are_particle_states(cfg), else null;
+// `terms`: per-particle kernel factors (GSPH/RSPH), else null; `grad`: the gradients (GSPH order 2).
 template <int D, class Kernel>
 PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfig& cfg, double dt, double eps,
                                     std::uint32_t b, std::uint32_t a, const Vec<D>& dx, double r,
-                                    const riemann::WaveInputs* waves = nullptr) {
+                                    const riemann::WaveInputs* waves = nullptr,
+                                    const KernelTerm* terms = nullptr,
+                                    const PrimitiveGradients<D>* grad = nullptr) {
     PairInteraction<D> out;
     out.axis = dx / r;
     if (cfg.kind == SchemeKind::sph) {
@@ -88,14 +107,15 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfi
                 : rsph_sampled_state(L, R, waves[b], waves[a], cfg.gamma, cfg.solver, r, dt, eps);
     } else if (cfg.kind == SchemeKind::gsph) {
         if (cfg.gsph.order == 2)
-            linear_interface_states(L, R, axis_slopes(parts, b, out.axis), axis_slopes(parts, a, out.axis), r);
+            linear_interface_states(L, R, axis_slopes(*grad, b, out.axis), axis_slopes(*grad, a, out.axis), r);
         s = gsph_star_state(L, R, cfg.gamma, cfg.solver);
     } else {
         s = rsph_sampled_state(L, R, cfg.gamma, cfg.solver, r, dt, eps);
     }
     // eq. (23): p* [grad W(h_a)/rho_a^2 + grad W(h_b)/rho_b^2]
-    const double g = Kernel::dw_dr(r, parts.h[a]) / (parts.rho[a] * parts.rho[a]) +
-                     Kernel::dw_dr(r, parts.h[b]) / (parts.rho[b] * parts.rho[b]);
+    const double g = terms ? Kernel::dw_dr(r, terms[a].inv_h, terms[a].k) + Kernel::dw_dr(r, terms[b].inv_h, terms[b].k)
+                           : Kernel::dw_dr(r, parts.h[a]) / (parts.rho[a] * parts.rho[a]) +
+                                 Kernel::dw_dr(r, parts.h[b]) / (parts.rho[b] * parts.rho[b]);
     out.coef = s.p * g;
     out.ustar = s.u;
     out.viscosity = 0.0;
@@ -106,6 +126,7 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfi
 // Scratch space of the pair-force stage, kept between steps.
 struct PairForceWork {
     std::vector<riemann::WaveInputs> waves;
+    std::vector<KernelTerm> terms;
 };
 
 // Particles per block of the pair-once evaluation: large enough that most pairs fall inside one
@@ -140,11 +161,16 @@ struct PairBlockScratch {
 template <int D, class Kernel>
 void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
                  double dt, double eps, const Vec<D>& body, PairForceWork& work,
-                 std::size_t block = pair_block_size) {
+                 const PrimitiveGradients<D>* grad = nullptr, std::size_t block = pair_block_size) {
     const riemann::WaveInputs* waves = nullptr;
     if (pair_states_are_particle_states(cfg)) {
         compute_wave_inputs(parts, cfg.gamma, work.waves);
         waves = work.waves.data();
+    }
+    const KernelTerm* terms = nullptr;
+    if (cfg.kind != SchemeKind::sph) {
+        compute_kernel_terms<D, Kernel>(parts, work.terms);
+        terms = work.terms.data();
     }
     // The velocity that moves the particle: x* = v + f dt a with f = 0 (forward Euler),
     // 1 (symplectic Euler: the new velocity) or 1/2 (time-centred, eq. 25).
@@ -188,8 +214,8 @@ void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidat
                 if (in_block_partner && j < i) {
                     e.value = w.inbox[w.read[i - b0]++];  // computed by j, the lower one
                 } else {
-                    const PairInteraction<D> pi = right ? pair_interaction<D, Kernel>(parts, cfg, dt, eps, j, ii, dxc, r, waves)
-                                                        : pair_interaction<D, Kernel>(parts, cfg, dt, eps, ii, j, dxc, r, waves);
+                    const PairInteraction<D> pi = right ? pair_interaction<D, Kernel>(parts, cfg, dt, eps, j, ii, dxc, r, waves, terms, grad)
+                                                        : pair_interaction<D, Kernel>(parts, cfg, dt, eps, ii, j, dxc, r, waves, terms, grad);
                     e.value = {pi.coef, pi.ustar, pi.viscosity, pi.dw};
                     if (in_block_partner) w.inbox[w.fill[j - b0]++] = e.value;
                 }

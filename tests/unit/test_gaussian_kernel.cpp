@@ -138,3 +138,36 @@ TEST_CASE("gaussian kernel: 1D truncation correction is 1/erf(3)") {
     CHECK(GaussianKernel<1>::norm() / untruncated - 1.0 > 2e-5);
     CHECK(GaussianKernel<1>::norm() / untruncated - 1.0 < 2.5e-5);
 }
+
+TEST_CASE_TEMPLATE("gaussian kernel: dw_dr with precomputed factors equals dw_dr", K, GaussianKernel<1>,
+                   GaussianKernel<2>, GaussianKernel<3>) {
+    for (double h : {0.05, 1.0, 3.7}) {
+        const double inv_h = 1.0 / h, factor = K::grad_factor(h);
+        for (double q : {0.0, 0.1, 0.5, 1.0, 2.0, 2.9, 2.999, 3.0001, 4.0}) {
+            CAPTURE(h);
+            CAPTURE(q);
+            const double r = q * h, want = K::dw_dr(r, h), got = K::dw_dr(r, inv_h, factor);
+            if (q > 3.0) {
+                CHECK(got == 0.0);
+            } else {
+                CHECK(std::abs(got - want) <= 1e-14 * std::abs(K::dw_dr(h / std::sqrt(2.0), h)));
+            }
+        }
+    }
+}
+
+TEST_CASE_TEMPLATE("gaussian kernel: w_and_dw_dh with precomputed factors equals w and dw_dh", K, GaussianKernel<1>,
+                   GaussianKernel<2>, GaussianKernel<3>) {
+    for (double h : {0.05, 1.0, 3.7}) {
+        const double inv_h = 1.0 / h, w0 = K::norm() / K::hpow(h);
+        for (double q : {0.0, 0.1, 0.5, 1.0, 2.0, 2.9, 3.0001, 4.0}) {
+            CAPTURE(h);
+            CAPTURE(q);
+            double w, dwdh;
+            K::w_and_dw_dh(q * h, inv_h, w0, w, dwdh);
+            CHECK(std::abs(w - K::w(q * h, h)) <= 1e-14 * K::w(0.0, h));
+            CHECK(std::abs(dwdh - K::dw_dh(q * h, h)) <= 1e-13 * K::w(0.0, h) / h);
+            if (q > 3.0) CHECK((w == 0.0 && dwdh == 0.0));
+        }
+    }
+}
