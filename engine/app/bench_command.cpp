@@ -36,6 +36,7 @@ int bench_dim(const BenchOptions& opt) {
     } else {
         throw std::invalid_argument("--scheme: unknown scheme '" + opt.scheme + "' (sph, gsph, gsph2, rsph)");
     }
+    ctx.block_graph = opt.graph == "blocks";
     LatticeBox box;
     box.n = std::max(2, static_cast<int>(std::lround(std::pow(static_cast<double>(opt.n), 1.0 / D))));
     box.density_jump = opt.density_jump;
@@ -64,6 +65,7 @@ int bench_dim(const BenchOptions& opt) {
     j["mean_neighbours"] = neighbours;
     j["steps"] = opt.steps;
     j["threads"] = opt.threads;
+    j["graph"] = opt.graph;
     j["wall_seconds_per_step"] = wall / opt.steps;
     j["particle_updates_per_second"] = ups;
     j["neighbour_interactions_per_second_per_core"] = ups * neighbours / opt.threads;

@@ -10,6 +10,7 @@ struct BenchOptions {
     int steps = 10;
     int threads = 0;
     bool density_jump = false;
+    std::string graph = "stages";  // stages | blocks (graph/step_graph.hpp, graph/block_step.hpp)
 };
 
 // The whole step on a generated periodic box; prints one JSON line. Returns the exit code.

@@ -202,6 +202,8 @@ int main(int argc, char** argv) {
     bench->add_option("--steps", bopt.steps, "timed steps (after one warm-up step)")->check(CLI::PositiveNumber);
     bench->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
     bench->add_flag("--jump", bopt.density_jump, "Sod-like density jump at mid-x instead of uniform density");
+    bench->add_option("--graph", bopt.graph, "task graph: stages (a barrier per stage) or blocks (dataflow over particle blocks)")
+        ->check(CLI::IsMember({"stages", "blocks"}));
 
     CLI11_PARSE(app, argc, argv);
 

@@ -55,7 +55,9 @@ struct StepContext {
     // neighbours/candidates.hpp); false: query them afresh every step. Same results either way.
     bool reuse_neighbours = true;
     double rebuild_fraction = 0.05;  // rebuild all lists when more than this fraction was re-queried
-    std::size_t pair_block = pair_block_size;  // particles per block of the pair-once evaluation
+    std::size_t pair_block = pair_block_size;  // particles per block of the pair-once evaluation and the block graph
+    // The step as a dataflow over blocks (graph/block_step.hpp) instead of one barrier per stage.
+    bool block_graph = false;
     Vec<D> body_acceleration = Vec<D>::Zero();  // gravity on the fluid
     // Case-specific boundary conditions applied after each step (inlets, outlets, walls); may add
     // and remove particles.
@@ -113,15 +115,16 @@ struct StepContext {
     }
     // reads x, m, e, candidates; writes h, rho, p, c
     void stage_density() {
-        timed(Stage::density, [&] {
-            density_diag = summation_density<D, Kernel>(parts, box, tree, candidates, density, eos);
-            rebuild_next = static_cast<double>(density_diag.requeried) > rebuild_fraction * static_cast<double>(parts.size());
-            density_total.requeried += density_diag.requeried;
-            density_total.not_converged += density_diag.not_converged;
-            density_total.evaluations += density_diag.evaluations;
-            density_total.max_iterations_used = std::max(density_total.max_iterations_used, density_diag.max_iterations_used);
-        });
+        timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos)); });
         prepared = true;
+    }
+    void record_density(const DensityDiagnostics& d) {
+        density_diag = d;
+        rebuild_next = static_cast<double>(d.requeried) > rebuild_fraction * static_cast<double>(parts.size());
+        density_total.requeried += d.requeried;
+        density_total.not_converged += d.not_converged;
+        density_total.evaluations += d.evaluations;
+        density_total.max_iterations_used = std::max(density_total.max_iterations_used, d.max_iterations_used);
     }
     // reads x, v, h, c, kind, candidates; completes the candidate lists with the extras, writes vsig
     void stage_pairs() {
@@ -151,7 +154,13 @@ struct StepContext {
     }
     // reads vhalf, a, dedt; writes x, v, e
     void stage_integrate() {
-        timed(Stage::integrate, [&] { candidates.moved(integrate(parts, box, dt)); });
+        double moved = 0.0;
+        timed(Stage::integrate, [&] { moved = integrate(parts, box, dt); });
+        finish_step(moved);
+    }
+    // The bookkeeping after the particles moved (by at most max_displacement).
+    void finish_step(double max_displacement) {
+        candidates.moved(max_displacement);
         time += dt;
         ++step;
         prepared = false;

@@ -7,9 +7,11 @@
 // timestep and gradients depend only on the interaction lists and run side by side; pair_forces
 // waits for both (RSPH samples at the step's dt, GSPH order 2 needs the gradients). Inside each node the
 // stage runs its own parallel loop. neighbours and density are skipped when the state is already
-// prepared (after an output).
+// prepared (after an output). With ctx.block_graph the step runs as a dataflow over particle
+// blocks instead (graph/block_step.hpp).
 #include <tbb/flow_graph.h>
 
+#include "graph/block_step.hpp"
 #include "graph/step_context.hpp"
 
 namespace rsph {
@@ -42,6 +44,10 @@ public:
     StepGraph& operator=(const StepGraph&) = delete;
 
     void run_step() {
+        if (ctx_.block_graph) {
+            run_block_step(ctx_);
+            return;
+        }
         neighbours_.try_put(msg());
         g_.wait_for_all();
     }

@@ -55,16 +55,15 @@ struct NoVisit {
     void operator()(const T&...) const {}
 };
 
-// The pass over all pairs after the density stage: counts interactions, finds and inserts the
-// extras (a's list then holds every partner of a).
-template <int D, class Kernel, class Visit = NoVisit>
-NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
-                                 Visit&& visit = {}) {
-    const std::size_t n = parts.size();
-    tbb::enumerable_thread_specific<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found;
-    tbb::enumerable_thread_specific<std::size_t> counted(0);
-    parallel_for(n, [&](std::size_t b) {
-        std::size_t count = 0;
+// One range's part of the pass over all pairs after the density stage: visits the partners of
+// every b in [begin, end), appends the extras (a, b) it finds (a's list lacks its partner b) and
+// returns the number of partner entries visited.
+template <int D, class Kernel, class Visit>
+std::size_t interactions_range(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& cand,
+                               std::size_t begin, std::size_t end, Visit& visit,
+                               std::vector<std::pair<std::uint32_t, std::uint32_t>>& extras) {
+    std::size_t count = 0;
+    for (std::size_t b = begin; b < end; ++b)
         for_each_partner<D, Kernel>(parts, box, cand.list[b], b, [&](std::uint32_t a, const Vec<D>& dx, double r) {
             visit(b, a, dx, r);
             ++count;
@@ -73,12 +72,17 @@ NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, N
             if (parts.h[a] >= parts.h[b] || r < cand.guaranteed(a)) return;
             const auto& la = cand.list[a];
             if (!std::binary_search(la.begin(), la.end(), static_cast<std::uint32_t>(b)))
-                found.local().emplace_back(a, static_cast<std::uint32_t>(b));
+                extras.emplace_back(a, static_cast<std::uint32_t>(b));
         });
-        counted.local() += count;
-    });
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> extras;
-    for (auto& v : found) extras.insert(extras.end(), v.begin(), v.end());
+    return count;
+}
+
+// The end of the pass: inserts the extras into their lists (in sorted order, so the lists do not
+// depend on how the pass was split) and visits them from the side that lacked them.
+template <int D, class Visit>
+NeighbourStats insert_extras(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
+                             std::vector<std::pair<std::uint32_t, std::uint32_t>>& extras, std::size_t counted,
+                             Visit& visit) {
     std::sort(extras.begin(), extras.end());
     for (const auto& [a, b] : extras) {
         auto& la = cand.list[a];
@@ -87,12 +91,28 @@ NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, N
         const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
         visit(a, b, dx, dx.norm());
     }
-
     NeighbourStats st;
     st.extras = extras.size();
-    st.interactions = extras.size();
-    for (std::size_t c : counted) st.interactions += c;
+    st.interactions = counted + extras.size();
     return st;
+}
+
+// The pass over all pairs after the density stage: counts interactions, finds and inserts the
+// extras (a's list then holds every partner of a).
+template <int D, class Kernel, class Visit = NoVisit>
+NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
+                                 Visit&& visit = {}) {
+    using Extras = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+    tbb::enumerable_thread_specific<Extras> found;
+    tbb::enumerable_thread_specific<std::size_t> counted(0);
+    parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
+        counted.local() += interactions_range<D, Kernel>(parts, box, cand, begin, end, visit, found.local());
+    });
+    Extras extras;
+    for (auto& v : found) extras.insert(extras.end(), v.begin(), v.end());
+    std::size_t total = 0;
+    for (std::size_t c : counted) total += c;
+    return insert_extras(parts, box, cand, extras, total, visit);
 }
 
 }  // namespace rsph

@@ -41,40 +41,84 @@ double h_from_density(double m, double rho, double h_factor) {
     return h_factor * std::pow(m / rho, 1.0 / D);
 }
 
+// The density stage in two parts, so that a task graph can run the first pass block by block:
+// solve_range() for any split of the particles, then finish() once.
 template <int D, class Kernel>
-DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdTree<D>& tree,
-                                     NeighbourCandidates& cand, const DensityParams& prm,
-                                     const IdealGas& eos) {
-    const std::size_t n = parts.size();
+class SummationDensity {
+public:
+    SummationDensity(Particles<D>& parts, const Box<D>& box, KdTree<D>& tree, NeighbourCandidates& cand,
+                     const DensityParams& prm, const IdealGas& eos)
+        : parts_(parts), box_(box), tree_(tree), cand_(cand), prm_(prm), eos_(eos), need_(parts.size(), 0.0),
+          hf_d_(std::pow(prm.h_factor, D)), taylor_step_(0.1 * std::sqrt(prm.tolerance)) {}
+
+    // First pass over [begin, end): true if every particle there was solved (none waits for a
+    // re-query in finish()).
+    bool solve_range(std::size_t begin, std::size_t end) {
+        std::vector<double>& r = scratch_.local();
+        bool all = true;
+        for (std::size_t a = begin; a < end; ++a) all = solve(a, r) && all;
+        return all;
+    }
+
+    // Particles whose lists fell short: re-query them from a fresh tree and solve again (each
+    // round widens the lists, so this ends). Then the diagnostics of the whole stage.
+    DensityDiagnostics finish() {
+        const std::size_t n = parts_.size();
+        while (true) {
+            std::vector<std::uint32_t> redo;
+            for (std::size_t a = 0; a < n; ++a)
+                if (need_[a] > 0.0) redo.push_back(static_cast<std::uint32_t>(a));
+            if (redo.empty()) break;
+            refresh_tree(tree_, parts_.x, box_, cand_);
+            parallel_for_chunks(redo.size(), [&](std::size_t begin, std::size_t end) {
+                std::vector<double>& r = scratch_.local();
+                for (std::size_t k = begin; k < end; ++k) {
+                    const std::size_t a = redo[k];
+                    const double radius = std::max(need_[a], Kernel::support(parts_.h[a])) * prm_.search_margin;
+                    need_[a] = -1.0;
+                    requery(tree_, parts_.x, a, radius, cand_);
+                    solve(a, r);
+                }
+            });
+        }
+        // Counts summed in any order: integers, so exact. A particle solved again after a
+        // re-query counts the sums of its last attempt.
+        DensityDiagnostics diag;
+        diag.requeried = parallel_count(n, [&](std::size_t a) { return need_[a] < 0.0 ? 1 : 0; });
+        for (const Counts& c : counts_) {
+            diag.not_converged += c.failed;
+            diag.evaluations += c.evaluations;
+            diag.max_iterations_used = std::max(diag.max_iterations_used, c.max_iterations);
+        }
+        return diag;
+    }
+
+    // Whether particle a was re-queried in finish() (its list changed).
+    bool requeried(std::size_t a) const { return need_[a] < 0.0; }
+
+private:
     struct Counts {
         std::size_t failed = 0, evaluations = 0;
         int max_iterations = 0;
     };
-    tbb::enumerable_thread_specific<Counts> counts;
-    // > 0: the radius particle a's list must cover before it can be solved (its list is re-queried);
-    // < 0: re-queried, solved
-    std::vector<double> need(n, 0.0);
-    const double hf_d = std::pow(prm.h_factor, D);
-    constexpr double bracket_tolerance = 1e-13;
-    const double taylor_step = 0.1 * std::sqrt(prm.tolerance);
 
-    // Solve particle a from parts.h[a]; false (with need[a] set) if its list does not cover an
+    // Solve particle a from h[a]; false (with need_[a] set) if its list does not cover an
     // iterate's support. The iteration only reads the list, so a re-run after a re-query repeats
     // the same iterates.
-    auto solve = [&](std::size_t a, std::vector<double>& r) {
-        if (parts.kind[a] != ParticleKind::fluid) {  // prescribed state; its list must still cover h
-            if (Kernel::support(parts.h[a]) > cand.guaranteed(a)) {
-                need[a] = Kernel::support(parts.h[a]);
+    bool solve(std::size_t a, std::vector<double>& r) {
+        if (parts_.kind[a] != ParticleKind::fluid) {  // prescribed state; its list must still cover h
+            if (Kernel::support(parts_.h[a]) > cand_.guaranteed(a)) {
+                need_[a] = Kernel::support(parts_.h[a]);
                 return false;
             }
             return true;
         }
-        const double guaranteed = cand.guaranteed(a);
-        const auto& list = cand.list[a];
+        const double guaranteed = cand_.guaranteed(a);
+        const auto& list = cand_.list[a];
         r.resize(list.size());
-        for (std::size_t k = 0; k < r.size(); ++k) r[k] = box.displacement(parts.x[a], parts.x[list[k]]).norm();
-        const double ma = parts.m[a];
-        double h = parts.h[a];
+        for (std::size_t k = 0; k < r.size(); ++k) r[k] = box_.displacement(parts_.x[a], parts_.x[list[k]]).norm();
+        const double ma = parts_.m[a];
+        double h = parts_.h[a];
         double rho = 0.0;
         double h_of_rho = h;  // the h that `rho` was summed with
         // Bracket of the root of g(h) = rho(h) - m (h_factor/h)^d: g < 0 at lo, g > 0 at hi.
@@ -86,25 +130,25 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdT
         double lo = 0.0, hi = std::numeric_limits<double>::infinity(), rho_lo = 0.0;
         bool converged = false;
         int it = 0;
-        for (; it < prm.max_iterations; ++it) {
+        for (; it < prm_.max_iterations; ++it) {
             if (Kernel::support(h) > guaranteed) {
-                need[a] = Kernel::support(h);
+                need_[a] = Kernel::support(h);
                 return false;
             }
             double drho_dh = 0.0;
             rho = 0.0;
             const double inv_h = 1.0 / h, w0 = Kernel::norm() / Kernel::hpow(h);
             for (std::size_t k = 0; k < r.size(); ++k) {
-                const double mb = parts.m[list[k]];
+                const double mb = parts_.m[list[k]];
                 double w, dwdh;
                 Kernel::w_and_dw_dh(r[k], inv_h, w0, w, dwdh);
                 rho += mb * w;
                 drho_dh += mb * dwdh;
             }
             h_of_rho = h;
-            const double target = ma * hf_d / std::pow(h, D);  // density the current h asks for
+            const double target = ma * hf_d_ / std::pow(h, D);  // density the current h asks for
             const double g = rho - target;
-            if (std::abs(g) <= prm.tolerance * rho) {
+            if (std::abs(g) <= prm_.tolerance * rho) {
                 converged = true;
                 break;
             }
@@ -121,14 +165,14 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdT
                 break;
             }
             const double dg = drho_dh + D * target / h;
-            double h_new = dg > 0.0 ? h - g / dg : h_from_density<D>(ma, rho, prm.h_factor);
+            double h_new = dg > 0.0 ? h - g / dg : h_from_density<D>(ma, rho, prm_.h_factor);
             // A Newton step this small leaves a residual of order (dh/h)^2 << tolerance: take it
             // with the linearised density instead of one more sum, unless a neighbour crosses
             // the kernel's cut-off on the way (rho jumps there).
-            if (dg > 0.0 && std::abs(h_new - h) <= taylor_step * h) {
+            if (dg > 0.0 && std::abs(h_new - h) <= taylor_step_ * h) {
                 const double r_lo = Kernel::support(std::min(h, h_new)), r_hi = Kernel::support(std::max(h, h_new));
                 if (r_hi > guaranteed) {  // the crossing test needs every neighbour out to r_hi
-                    need[a] = r_hi;
+                    need_[a] = r_hi;
                     return false;
                 }
                 bool crosses = false;
@@ -144,51 +188,40 @@ DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdT
             if (!(h_new > lo && h_new < hi)) h_new = std::isfinite(hi) ? 0.5 * (lo + hi) : h_new;
             h = h_new;
         }
-        Counts& c = counts.local();
+        Counts& c = counts_.local();
         c.max_iterations = std::max(c.max_iterations, it);
         c.evaluations += static_cast<std::size_t>(it) + 1;
         c.failed += converged ? 0 : 1;
-        parts.h[a] = h_of_rho;  // consistent with rho even if the iteration did not converge
-        parts.rho[a] = rho;
-        parts.p[a] = eos.pressure(rho, parts.e[a]);
-        parts.c[a] = eos.sound_speed(rho, parts.p[a]);
+        parts_.h[a] = h_of_rho;  // consistent with rho even if the iteration did not converge
+        parts_.rho[a] = rho;
+        parts_.p[a] = eos_.pressure(rho, parts_.e[a]);
+        parts_.c[a] = eos_.sound_speed(rho, parts_.p[a]);
         return true;
-    };
-
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        std::vector<double> r;
-        for (std::size_t a = begin; a < end; ++a) solve(a, r);
-    });
-    // Particles whose lists fell short: re-query them from a fresh tree and solve again (each
-    // round widens the lists, so this ends).
-    while (true) {
-        std::vector<std::uint32_t> redo;
-        for (std::size_t a = 0; a < n; ++a)
-            if (need[a] > 0.0) redo.push_back(static_cast<std::uint32_t>(a));
-        if (redo.empty()) break;
-        refresh_tree(tree, parts.x, box, cand);
-        parallel_for_chunks(redo.size(), [&](std::size_t begin, std::size_t end) {
-            std::vector<double> r;
-            for (std::size_t k = begin; k < end; ++k) {
-                const std::size_t a = redo[k];
-                const double radius = std::max(need[a], Kernel::support(parts.h[a])) * prm.search_margin;
-                need[a] = -1.0;
-                requery(tree, parts.x, a, radius, cand);
-                solve(a, r);
-            }
-        });
     }
 
-    // Counts summed in any order: integers, so exact. A particle solved again after a re-query
-    // counts the sums of its last attempt.
-    DensityDiagnostics diag;
-    diag.requeried = parallel_count(n, [&](std::size_t a) { return need[a] < 0.0 ? 1 : 0; });
-    for (const Counts& c : counts) {
-        diag.not_converged += c.failed;
-        diag.evaluations += c.evaluations;
-        diag.max_iterations_used = std::max(diag.max_iterations_used, c.max_iterations);
-    }
-    return diag;
+    Particles<D>& parts_;
+    const Box<D>& box_;
+    KdTree<D>& tree_;
+    NeighbourCandidates& cand_;
+    const DensityParams& prm_;
+    const IdealGas& eos_;
+    // > 0: the radius particle a's list must cover before it can be solved (its list is
+    // re-queried); < 0: re-queried, solved
+    std::vector<double> need_;
+    const double hf_d_;
+    static constexpr double bracket_tolerance = 1e-13;
+    const double taylor_step_;
+    tbb::enumerable_thread_specific<Counts> counts_;
+    tbb::enumerable_thread_specific<std::vector<double>> scratch_;
+};
+
+template <int D, class Kernel>
+DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdTree<D>& tree,
+                                     NeighbourCandidates& cand, const DensityParams& prm,
+                                     const IdealGas& eos) {
+    SummationDensity<D, Kernel> stage(parts, box, tree, cand, prm, eos);
+    parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) { stage.solve_range(begin, end); });
+    return stage.finish();
 }
 
 }  // namespace rsph

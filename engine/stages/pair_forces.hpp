@@ -158,30 +158,38 @@ struct PairBlockScratch {
 
 }  // namespace detail
 
+// The pair-force stage: the per-particle inputs once, then run_block() for each block of
+// consecutive particles, in any order or concurrently (a block writes only its own particles).
 template <int D, class Kernel>
-void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
-                 double dt, double eps, const Vec<D>& body, PairForceWork& work,
-                 const PrimitiveGradients<D>* grad = nullptr, std::size_t block = pair_block_size) {
-    const riemann::WaveInputs* waves = nullptr;
-    if (pair_states_are_particle_states(cfg)) {
-        compute_wave_inputs(parts, cfg.gamma, work.waves);
-        waves = work.waves.data();
-    }
-    const KernelTerm* terms = nullptr;
-    if (cfg.kind != SchemeKind::sph) {
-        compute_kernel_terms<D, Kernel>(parts, work.terms);
-        terms = work.terms.data();
-    }
-    // The velocity that moves the particle: x* = v + f dt a with f = 0 (forward Euler),
-    // 1 (symplectic Euler: the new velocity) or 1/2 (time-centred, eq. 25).
-    const double f = cfg.integrator == Integrator::time_centred       ? 0.5
-                     : cfg.integrator == Integrator::symplectic_euler ? 1.0
-                                                                      : 0.0;
-    const bool sph = cfg.kind == SchemeKind::sph;
-    auto is_fluid = [&](std::size_t i) { return parts.kind[i] == ParticleKind::fluid; };
+class PairForces {
+public:
+    using Scratch = detail::PairBlockScratch<D>;
 
-    parallel_for_blocks<detail::PairBlockScratch<D>>(parts.size(), block, [&](std::size_t b0, std::size_t b1,
-                                                                                   detail::PairBlockScratch<D>& w) {
+    PairForces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
+               double dt, double eps, const Vec<D>& body, PairForceWork& work, const PrimitiveGradients<D>* grad)
+        : parts_(parts), box_(box), nb_(nb), cfg_(cfg), dt_(dt), eps_(eps), body_(body), grad_(grad) {
+        if (pair_states_are_particle_states(cfg)) {
+            compute_wave_inputs(parts, cfg.gamma, work.waves);
+            waves_ = work.waves.data();
+        }
+        if (cfg.kind != SchemeKind::sph) {
+            compute_kernel_terms<D, Kernel>(parts, work.terms);
+            terms_ = work.terms.data();
+        }
+        // The velocity that moves the particle: x* = v + f dt a with f = 0 (forward Euler),
+        // 1 (symplectic Euler: the new velocity) or 1/2 (time-centred, eq. 25).
+        f_ = cfg.integrator == Integrator::time_centred       ? 0.5
+             : cfg.integrator == Integrator::symplectic_euler ? 1.0
+                                                              : 0.0;
+    }
+
+    void run_block(std::size_t b0, std::size_t b1, Scratch& w) const {
+        auto& parts = parts_;
+        const auto& nb = nb_;
+        const auto& cfg = cfg_;
+        const double dt = dt_, eps = eps_;
+        const bool sph = cfg.kind == SchemeKind::sph;
+        auto is_fluid = [&](std::size_t i) { return parts.kind[i] == ParticleKind::fluid; };
         // Inbox slots of j: at most one per entry of its list in [b0, j) (each pair is in both lists).
         const std::size_t nb_block = b1 - b0;
         w.read.resize(nb_block);
@@ -205,8 +213,8 @@ void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidat
             }
             const auto ii = static_cast<std::uint32_t>(i);
             w.entries.clear();
-            Vec<D> acc = body;  // gravity: works on the kinetic energy only
-            for_each_partner<D, Kernel>(parts, box, nb.list[i], i, [&](std::uint32_t j, const Vec<D>& dx, double r) {
+            Vec<D> acc = body_;  // gravity: works on the kinetic energy only
+            for_each_partner<D, Kernel>(parts, box_, nb.list[i], i, [&](std::uint32_t j, const Vec<D>& dx, double r) {
                 const bool right = parts.id[i] > parts.id[j];
                 const Vec<D> dxc = right ? dx : Vec<D>(-dx);  // x_right - x_left, as the pair function sees it
                 detail::PairEntry<D> e{j, right ? 1.0 : -1.0, dxc / r, {}};
@@ -214,15 +222,16 @@ void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidat
                 if (in_block_partner && j < i) {
                     e.value = w.inbox[w.read[i - b0]++];  // computed by j, the lower one
                 } else {
-                    const PairInteraction<D> pi = right ? pair_interaction<D, Kernel>(parts, cfg, dt, eps, j, ii, dxc, r, waves, terms, grad)
-                                                        : pair_interaction<D, Kernel>(parts, cfg, dt, eps, ii, j, dxc, r, waves, terms, grad);
+                    const PairInteraction<D> pi =
+                        right ? pair_interaction<D, Kernel>(parts, cfg, dt, eps, j, ii, dxc, r, waves_, terms_, grad_)
+                              : pair_interaction<D, Kernel>(parts, cfg, dt, eps, ii, j, dxc, r, waves_, terms_, grad_);
                     e.value = {pi.coef, pi.ustar, pi.viscosity, pi.dw};
                     if (in_block_partner) w.inbox[w.fill[j - b0]++] = e.value;
                 }
                 acc -= (parts.m[j] * e.value.coef * e.sign) * e.axis;
                 w.entries.push_back(e);
             });
-            const Vec<D> vstar = parts.v[i] + (f * dt) * acc;
+            const Vec<D> vstar = parts.v[i] + (f_ * dt) * acc;
             double de = 0.0;
             for (const auto& e : w.entries) {
                 const std::uint32_t j = e.j;
@@ -239,7 +248,28 @@ void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidat
             parts.vhalf[i] = vstar;
             parts.dedt[i] = de;
         }
-    });
+    }
+
+private:
+    Particles<D>& parts_;
+    const Box<D>& box_;
+    const NeighbourCandidates& nb_;
+    const SchemeConfig& cfg_;
+    double dt_, eps_;
+    Vec<D> body_;
+    const PrimitiveGradients<D>* grad_;
+    const riemann::WaveInputs* waves_ = nullptr;
+    const KernelTerm* terms_ = nullptr;
+    double f_ = 0.0;
+};
+
+template <int D, class Kernel>
+void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
+                 double dt, double eps, const Vec<D>& body, PairForceWork& work,
+                 const PrimitiveGradients<D>* grad = nullptr, std::size_t block = pair_block_size) {
+    const PairForces<D, Kernel> stage(parts, box, nb, cfg, dt, eps, body, work, grad);
+    parallel_for_blocks<typename PairForces<D, Kernel>::Scratch>(
+        parts.size(), block, [&](std::size_t b0, std::size_t b1, auto& scratch) { stage.run_block(b0, b1, scratch); });
 }
 
 }  // namespace rsph

@@ -29,6 +29,7 @@ struct LatticeRun {
     int steps;
     bool reuse = true;
     std::size_t pair_block = rsph::pair_block_size;
+    bool block_graph = false;
 };
 
 // An 11^3 jittered periodic lattice with a density jump and random velocities (GSPH order 2).
@@ -42,6 +43,7 @@ rsph::Particles<3> run_lattice(const LatticeRun& c, std::size_t* rebuilds = null
     ctx.scheme.gsph.order = 2;
     ctx.reuse_neighbours = c.reuse;
     ctx.pair_block = c.pair_block;
+    ctx.block_graph = c.block_graph;
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> j(-0.15, 0.15);
     std::uint64_t id = 0;
@@ -201,15 +203,17 @@ TEST_CASE("bitwise identical results with 1 and 2 threads") {
     }
 }
 
-TEST_CASE("results do not depend on neighbour-list reuse or on the pair blocks") {
+TEST_CASE("results do not depend on neighbour-list reuse, the pair blocks or the task graph") {
     // Lists kept over steps (with the skin) or queried afresh each step, pairs evaluated once in
-    // blocks of 2048, 97 or 1 particles (1: every pair from both sides): bitwise the same run.
+    // blocks of 2048, 97 or 1 particles (1: every pair from both sides), the per-stage graph or
+    // the dataflow over blocks: bitwise the same run.
     for (auto kind : {rsph::SchemeKind::sph, rsph::SchemeKind::gsph, rsph::SchemeKind::rsph}) {
         CAPTURE(static_cast<int>(kind));
         std::size_t rebuilds = 0;
         const auto kept = run_lattice({kind, 2, 20, true, 2048}, &rebuilds);
         const auto fresh = run_lattice({kind, 2, 20, false, 97});
         const auto single = run_lattice({kind, 1, 20, true, 1});
+        const auto blocks = run_lattice({kind, 2, 20, true, 64, true});  // the dataflow over 21 blocks
         CHECK(rebuilds >= 2);   // the first step and the spatial sort at step 16
         CHECK(rebuilds <= 6);   // ... and otherwise the lists are kept
         CHECK(kept.x == fresh.x);
@@ -219,6 +223,10 @@ TEST_CASE("results do not depend on neighbour-list reuse or on the pair blocks")
         CHECK(kept.x == single.x);
         CHECK(kept.v == single.v);
         CHECK(kept.e == single.e);
+        CHECK(kept.x == blocks.x);
+        CHECK(kept.v == blocks.v);
+        CHECK(kept.e == blocks.e);
+        CHECK(kept.h == blocks.h);
     }
 }
 
