@@ -4,8 +4,8 @@
 // and lets the lists serve several steps while the particles move (a Verlet skin): a list queried
 // with radius R stays complete within R - 2 (drift since its query), where `drift` sums the
 // largest displacement of any particle over the steps. A particle whose h outgrows what its list
-// guarantees is re-queried on its own (stages/density.hpp), from a tree rebuilt only then; the
-// step context rebuilds everything
+// guarantees is re-queried on its own (stages/density.hpp), from the tree of the last rebuild
+// (see requery); the step context rebuilds everything
 // when particles were added, removed or reordered, or when too many needed a re-query.
 //
 // Every loop over the lists skips the entries that do not interact (neighbour_lists.hpp), and the
@@ -131,21 +131,24 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
     });
 }
 
-// The tree over the current positions, rebuilt only if particles moved since it was built.
-template <int D>
-void refresh_tree(KdTree<D>& tree, const std::vector<Vec<D>>& x, const Box<D>& box, NeighbourCandidates& cand) {
-    if (cand.drift == cand.drift_at_build && tree.size() == x.size()) return;
-    tree.build(x, box);
-    cand.drift_at_build = cand.drift;
-}
-
-// Re-query particle a alone with radius `radius` (the tree must be fresh: refresh_tree).
+// Re-query particle a alone with radius `radius` at the current positions. The tree holds the
+// positions of its build; every particle has moved by at most the drift since, so the tree is
+// asked for a ball that much wider and the answer filtered at the current positions.
 template <int D>
 void requery(const KdTree<D>& tree, const std::vector<Vec<D>>& x, std::size_t a, double radius,
              NeighbourCandidates& cand) {
+    const Box<D>& box = tree.box();
+    std::vector<std::uint32_t> near;
+    query_one(tree, x[a], radius + (cand.drift - cand.drift_at_build), near);
+    const double r2 = radius * radius;
+    std::size_t count = 0;
+    for (const std::uint32_t j : near) count += box.displacement(x[a], x[j]).squaredNorm() < r2;
     auto& l = cand.list[a];
-    query_one(tree, x[a], radius, l);
-    if (l.capacity() > l.size() + l.size() / 8) l.shrink_to_fit();  // lists are most of the memory
+    l.clear();
+    l.shrink_to_fit();
+    l.reserve(count);  // exactly: lists are most of the memory
+    for (const std::uint32_t j : near)
+        if (box.displacement(x[a], x[j]).squaredNorm() < r2) l.push_back(j);
     cand.radius[a] = radius;
     cand.drift_at_query[a] = cand.drift;
 }

@@ -1,7 +1,9 @@
 #pragma once
-// nanoflann (1.4.x API) kd-tree over the SoA positions. The tree is rebuilt from the current
-// positions; queries are const and run concurrently from the stages. Periodic axes are handled
-// by querying the images of the search ball that cross a periodic face.
+// nanoflann (1.4.x API) kd-tree over a snapshot of the positions taken when it is built, so that
+// it stays self-consistent while the particles move on (queries then answer for the positions at
+// build time; neighbours/candidates.hpp widens and re-filters them). Queries are const and run
+// concurrently from the stages. Periodic axes are handled by querying the images of the search
+// ball that cross a periodic face.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -11,6 +13,7 @@
 #include <nanoflann.hpp>
 
 #include "core/box.hpp"
+#include "core/parallel.hpp"
 #include "core/vec.hpp"
 
 namespace rsph {
@@ -50,9 +53,11 @@ public:
 
     explicit KdTree(std::size_t leaf_size = 16) : leaf_size_(leaf_size) {}
 
-    // Build over `x`, which must stay alive and unchanged until the next build.
+    // Build over a copy of `x`.
     void build(const std::vector<Vec<D>>& x, const Box<D>& box) {
-        cloud_.x = &x;
+        points_.resize(x.size());
+        parallel_for(x.size(), [&](std::size_t i) { points_[i] = x[i]; });
+        cloud_.x = &points_;
         box_ = box;
         tree_ = std::make_unique<Tree>(D, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size_));
         if (!x.empty()) tree_->buildIndex();
@@ -106,6 +111,7 @@ public:
 
 private:
     std::size_t leaf_size_;
+    std::vector<Vec<D>> points_;  // positions at build time
     PositionCloud<D> cloud_;
     Box<D> box_;
     std::unique_ptr<Tree> tree_;

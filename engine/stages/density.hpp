@@ -60,7 +60,7 @@ public:
         return all;
     }
 
-    // Particles whose lists fell short: re-query them from a fresh tree and solve again (each
+    // Particles whose lists fell short: re-query them and solve again (each
     // round widens the lists, so this ends). Then the diagnostics of the whole stage.
     DensityDiagnostics finish() {
         const std::size_t n = parts_.size();
@@ -69,7 +69,6 @@ public:
             for (std::size_t a = 0; a < n; ++a)
                 if (need_[a] > 0.0) redo.push_back(static_cast<std::uint32_t>(a));
             if (redo.empty()) break;
-            refresh_tree(tree_, parts_.x, box_, cand_);
             parallel_for_chunks(redo.size(), [&](std::size_t begin, std::size_t end) {
                 std::vector<double>& r = scratch_.local();
                 for (std::size_t k = begin; k < end; ++k) {

@@ -193,9 +193,10 @@ void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t s
         };
         const NeighbourStats st = check_partners(parts, want);
 
-        // The lists kept over a step: every particle moves by up to `step`; those whose lists no
-        // longer guarantee their support are re-queried (as the density stage does), the rest
-        // are reused, and the partners still equal brute force at the new positions.
+        // The lists kept over a step: every particle moves by up to `step` (some across periodic
+        // faces); those whose lists no longer guarantee their support are re-queried from the
+        // tree of the old positions (as the density stage does), the rest are reused, and the
+        // partners still equal brute force at the new positions.
         auto moved = parts;
         const double step = 0.05 * h0;
         std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -208,7 +209,6 @@ void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t s
         std::size_t requeried = 0;
         for (std::size_t i = 0; i < n; ++i)
             if (GaussianKernel<D>::support(moved.h[i]) > cand.guaranteed(i)) {
-                refresh_tree(tree, moved.x, box, cand);
                 requery(tree, moved.x, i, GaussianKernel<D>::support(moved.h[i]) * margin, cand);
                 ++requeried;
             }
