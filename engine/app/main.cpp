@@ -139,14 +139,18 @@ int converge_command(const fs::path& case_file, const std::vector<std::string>& 
             const double order = k > 0 ? std::log2(prev / r.l1.rho) : std::nan("");
             prev = r.l1.rho;
             const double mass = all[s][k].real("mass");
-            std::printf("%-9s %-10.6g %6zu %12.6f %8s\n", variants[s].name.c_str(), mass, r.l1.n, r.l1.rho,
-                        k > 0 ? std::to_string(order).substr(0, 5).c_str() : "-");
+            char order3[32] = "-", order2[32] = "-";  // rounded, not truncated
+            if (k > 0) {
+                std::snprintf(order3, sizeof order3, "%.3f", order);
+                std::snprintf(order2, sizeof order2, "%.2f", order);
+            }
+            std::printf("%-9s %-10.6g %6zu %12.6f %8s\n", variants[s].name.c_str(), mass, r.l1.n, r.l1.rho, order3);
             csv << variants[s].name << ',' << k << ',' << mass << ',' << r.l1.n << ',' << r.l1.rho << ',' << r.l1.v << ','
                 << r.l1.p << ',' << r.l1.e << ',' << (k > 0 ? std::to_string(order) : "") << ',' << r.steps << ','
                 << r.wall_seconds << '\n';
             char row[256];
             std::snprintf(row, sizeof row, "| %s | %.6g | %zu | %.6f | %s | %.6f | %.6f | %.6f |\n", variants[s].name.c_str(),
-                          mass, r.l1.n, r.l1.rho, k > 0 ? std::to_string(order).substr(0, 4).c_str() : "-", r.l1.v,
+                          mass, r.l1.n, r.l1.rho, order2, r.l1.v,
                           r.l1.p, r.l1.e);
             md << row;
         }
