@@ -147,7 +147,7 @@ struct StepContext {
     double sample_epsilon() const {
         return riemann::sample_epsilon(scheme.rsph.sequence, step + 1, scheme.rsph.seed, scheme.rsph.sample_range);
     }
-    // reads x, v, m, rho, p, c, h, id, grad_*, lists, dt; writes a, vhalf, dedt
+    // reads x, v, m, rho, p, c, h, id, gradients, lists, dt; writes a, vhalf, dedt
     void stage_pair_forces() {
         timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work,
                                                                   uses_gradients() ? &gradients : nullptr, pair_block); });

@@ -23,7 +23,7 @@ double pair_signal_speed(const Particles<D>& parts, std::size_t a, std::size_t b
     return parts.c[a] + parts.c[b] + 3.0 * std::max(0.0, -w);
 }
 
-// Collects vsig_a = max(2 c_a, max_b vsig_ab) while the interaction lists are built (one pass over
+// Collects vsig_a = max(2 c_a, max_b vsig_ab) in the pass that completes the lists (one pass over
 // the pairs' geometry instead of two).
 template <int D>
 struct SignalSpeedVisitor {

@@ -1,5 +1,6 @@
 // Neighbour search against brute force: the kd-tree radius query (minimum image on periodic
-// axes), the candidate lists and the canonical pair list with its per-particle CSR index, on
+// axes), the candidate lists (per particle and per group, ascending) and the partners found from
+// them, fresh and after the particles moved (lists kept or re-queried from the old tree), on
 // random point sets in 1, 2 and 3 dimensions with variable h. Also the box's minimum-image
 // displacement (bitwise antisymmetric) and wrap.
 #include <doctest/doctest.h>
@@ -237,7 +238,7 @@ TEST_CASE("neighbours: kd-tree radius query equals brute force") {
     }
 }
 
-TEST_CASE("neighbours: interaction lists equal brute force, each pair in both lists once") {
+TEST_CASE("neighbours: partners equal brute force, each pair found from both sides once") {
     for (bool sorted : {false, true}) {
         CAPTURE(sorted);
         for (std::uint32_t mask : {0u, 1u}) {
