@@ -115,6 +115,10 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         bc(p);
         max_particles = std::max(max_particles, p.size());
     };
+    // The wall reflects a particle that crossed z = 0 back to -z: closer to where it was before the
+    // step than the step took it, so the neighbour lists' skin still covers it. Injection and
+    // removal change Particles::generation, which rebuilds the lists.
+    ctx.boundaries_move_particles = false;
 
     std::optional<io::RunOutput> out;
     if (opt.out) {

@@ -60,8 +60,11 @@ struct StepContext {
     bool block_graph = false;
     Vec<D> body_acceleration = Vec<D>::Zero();  // gravity on the fluid
     // Case-specific boundary conditions applied after each step (inlets, outlets, walls); may add
-    // and remove particles.
+    // and remove particles (which Particles::generation tracks).
     std::function<void(Particles<D>&)> boundaries;
+    // Whether `boundaries` may move a particle further from where it was before the step than the
+    // step itself did (then the neighbour lists are rebuilt after it, as their skin cannot tell).
+    bool boundaries_move_particles = true;
 
     // state
     Particles<D> parts;
@@ -160,18 +163,22 @@ struct StepContext {
     }
     // The bookkeeping after the particles moved (by at most max_displacement).
     void finish_step(double max_displacement) {
+        // Rebuild before the skin runs out everywhere: re-querying nearly every particle alone in
+        // the density stage costs more than one grouped query (fast flows such as the jet).
+        if (candidates.skin_spent_after(max_displacement)) rebuild_next = true;
         candidates.moved(max_displacement);
         time += dt;
         ++step;
         prepared = false;
     }
 
-    // reads and writes whatever the case's boundary conditions need. They may move particles
-    // outside the integrator (reflection at a wall), so the neighbour lists are rebuilt after them.
+    // reads and writes whatever the case's boundary conditions need. Added and removed particles
+    // invalidate the neighbour lists through Particles::generation; moved ones only if
+    // boundaries_move_particles.
     void stage_boundaries() {
         if (!boundaries) return;
         timed(Stage::boundaries, [&] { boundaries(parts); });
-        rebuild_next = true;
+        if (boundaries_move_particles) rebuild_next = true;
     }
 
     // Bring h, rho, p, c up to date with the positions (before output, or the first step).

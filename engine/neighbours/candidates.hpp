@@ -36,11 +36,17 @@ struct NeighbourCandidates {
     std::vector<double> drift_at_query;            // `drift` when each list was queried
     double drift = 0.0;           // sum over steps of the largest displacement of any particle
     double drift_at_build = 0.0;  // `drift` when the tree was built
+    double min_skin = 0.0;        // smallest radius - support(h) at the last full query
     std::uint64_t generation = ~std::uint64_t{0};  // Particles::generation the lists index into
 
     bool valid_for(std::uint64_t particle_generation) const { return generation == particle_generation; }
     // Every b with |x_a - x_b| < guaranteed(a) is in list[a].
     double guaranteed(std::size_t a) const { return radius[a] - 2.0 * (drift - drift_at_query[a]); }
+    // Whether one more step moving particles by `max_displacement` would use up the skin of the
+    // last full query everywhere (every list would then need a re-query).
+    bool skin_spent_after(double max_displacement) const {
+        return 2.0 * (drift + max_displacement - drift_at_build) > min_skin;
+    }
     // A step moved no particle further than `max_displacement`.
     void moved(double max_displacement) { drift += max_displacement; }
 };
@@ -129,6 +135,7 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
             }
         }
     });
+    cand.min_skin = parallel_min(n, [&](std::size_t i) { return cand.radius[i] - Kernel::support(parts.h[i]); });
 }
 
 // Re-query particle a alone with radius `radius` at the current positions. The tree holds the
