@@ -52,7 +52,6 @@ template <class Context>
 void run_block_step(Context& ctx) {
     constexpr int D = Context::dimension;
     using Kernel = typename Context::kernel;
-    using Extras = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
     auto& parts = ctx.parts;
     const std::size_t n = parts.size(), B = ctx.pair_block, blocks = (n + B - 1) / B;
     auto first = [&](std::size_t k) { return k * B; };
@@ -61,10 +60,10 @@ void run_block_step(Context& ctx) {
     std::vector<std::vector<std::uint32_t>> deps(blocks);
     reset_signal_speeds(parts, ctx.vsig);
     SignalSpeedVisitor<D> visit{parts, ctx.vsig};
-    tbb::enumerable_thread_specific<Extras> found;
-    tbb::enumerable_thread_specific<std::size_t> counted(0);
+    InteractionsFound found;
     auto pairs_of = [&](std::size_t k) {
-        counted.local() += interactions_range<D, Kernel>(parts, ctx.box, ctx.candidates, first(k), last(k), visit, found.local());
+        found.counted.local() +=
+            interactions_range<D, Kernel>(parts, ctx.box, ctx.candidates, first(k), last(k), visit, found.extras.local());
     };
 
     if (!ctx.prepared) {
@@ -95,16 +94,14 @@ void run_block_step(Context& ctx) {
         });
     }
     ctx.timed(Stage::pairs, [&] {
-        Extras extras;
-        for (auto& v : found) extras.insert(extras.end(), v.begin(), v.end());
-        std::size_t total = 0;
-        for (std::size_t c : counted) total += c;
-        ctx.neighbour_stats = insert_extras(parts, ctx.box, ctx.candidates, extras, total, visit);
-        for (const auto& [a, b] : extras) {
-            auto& d = deps[a / B];
-            const auto blk = static_cast<std::uint32_t>(b / B);
-            if (!std::binary_search(d.begin(), d.end(), blk)) d.insert(std::lower_bound(d.begin(), d.end(), blk), blk);
-        }
+        ctx.neighbour_stats = found.insert(parts, ctx.box, ctx.candidates, visit);
+        // an inserted extra (a, b) lets the lists of a's block reach b's block
+        for (const auto& v : found.extras)
+            for (const auto& [a, b] : v) {
+                auto& d = deps[a / B];
+                const auto blk = static_cast<std::uint32_t>(b / B);
+                if (!std::binary_search(d.begin(), d.end(), blk)) d.insert(std::lower_bound(d.begin(), d.end(), blk), blk);
+            }
         // integrate(k) overwrites k's positions: it waits for every block that reads them too
         std::vector<std::vector<std::uint32_t>> sym = deps;
         for (std::size_t k = 0; k < blocks; ++k)

@@ -97,22 +97,32 @@ NeighbourStats insert_extras(const Particles<D>& parts, const Box<D>& box, Neigh
     return st;
 }
 
+// What the threads of a split pass over pairs collected: extras and partner counts.
+struct InteractionsFound {
+    using Extras = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+    tbb::enumerable_thread_specific<Extras> extras;
+    tbb::enumerable_thread_specific<std::size_t> counted{0};
+
+    template <int D, class Visit>
+    NeighbourStats insert(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand, Visit& visit) {
+        Extras all;
+        for (auto& v : extras) all.insert(all.end(), v.begin(), v.end());
+        std::size_t total = 0;
+        for (std::size_t c : counted) total += c;
+        return insert_extras(parts, box, cand, all, total, visit);
+    }
+};
+
 // The pass over all pairs after the density stage: counts interactions, finds and inserts the
 // extras (a's list then holds every partner of a).
 template <int D, class Kernel, class Visit = NoVisit>
 NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
                                  Visit&& visit = {}) {
-    using Extras = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
-    tbb::enumerable_thread_specific<Extras> found;
-    tbb::enumerable_thread_specific<std::size_t> counted(0);
+    InteractionsFound found;
     parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
-        counted.local() += interactions_range<D, Kernel>(parts, box, cand, begin, end, visit, found.local());
+        found.counted.local() += interactions_range<D, Kernel>(parts, box, cand, begin, end, visit, found.extras.local());
     });
-    Extras extras;
-    for (auto& v : found) extras.insert(extras.end(), v.begin(), v.end());
-    std::size_t total = 0;
-    for (std::size_t c : counted) total += c;
-    return insert_extras(parts, box, cand, extras, total, visit);
+    return found.insert(parts, box, cand, visit);
 }
 
 }  // namespace rsph
