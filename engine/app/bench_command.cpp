@@ -47,7 +47,7 @@ int bench_dim(const BenchOptions& opt) {
     graph.run_step();  // warm-up: first tree, allocations
     ctx.timers = {};
     ctx.density_total = {};
-    const std::size_t rebuilds_before = ctx.full_rebuilds;
+    const std::size_t rebuilds_before = ctx.timers.neighbour_rebuilds;
     const auto t0 = std::chrono::steady_clock::now();
     for (int s = 0; s < opt.steps; ++s) {
         ctx.dt_limit = 1e30;
@@ -71,7 +71,7 @@ int bench_dim(const BenchOptions& opt) {
     j["neighbour_interactions_per_second_per_core"] = ups * neighbours / opt.threads;
     // Steps whose neighbour stage queried every particle (the others kept the lists, see
     // neighbours/candidates.hpp), and particles re-queried alone in the density stage.
-    j["neighbour_rebuilds"] = ctx.full_rebuilds - rebuilds_before;
+    j["neighbour_rebuilds"] = ctx.timers.neighbour_rebuilds - rebuilds_before;
     j["requeried_per_step"] = static_cast<double>(ctx.density_total.requeried) / opt.steps;
     j["density_sums_per_particle_step"] = static_cast<double>(ctx.density_total.evaluations) / (n * opt.steps);
     j["peak_rss_bytes"] = peak_rss_bytes();

@@ -96,6 +96,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
                                  opt.restart->string() + " (only t_end may change on --restart)");
         ctx.time = meta.at("time").get<double>();
         ctx.step = meta.at("step").get<std::uint64_t>();
+        ctx.dt = meta.at("dt").get<double>();  // the density stage's h extrapolation reads it
         bc.next_id = meta.at("next_id").get<std::uint64_t>();
         bc.injected = meta.at("injected").get<std::uint64_t>();
         bc.removed = meta.at("removed").get<std::uint64_t>();
@@ -144,6 +145,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         nlohmann::json meta;
         meta["time"] = c.time;
         meta["step"] = c.step;
+        meta["dt"] = c.dt;
         meta["next_id"] = bc.next_id;
         meta["injected"] = bc.injected;
         meta["removed"] = bc.removed;

@@ -34,6 +34,7 @@ inline nlohmann::json run_summary(const io::Params& params, const io::Schema& sc
         for (int s = 0; s < static_cast<int>(Stage::count); ++s)
             stages[stage_name(static_cast<Stage>(s))] = r.timers->seconds[s];
         j["stage_seconds"] = stages;
+        j["neighbour_rebuilds"] = r.timers->neighbour_rebuilds;
     }
     return j;
 }

@@ -27,6 +27,7 @@ struct Particles {
     std::vector<double> p;         // pressure
     std::vector<double> e;         // specific internal energy
     std::vector<double> h;         // smoothing length
+    std::vector<double> dhdt;      // rate of h over the last step: predicts h after a move (stages/density.hpp)
     std::vector<double> c;         // sound speed
     std::vector<std::uint64_t> id;  // unique, stable identifier
     std::vector<ParticleKind> kind;
@@ -45,7 +46,7 @@ struct Particles {
 
     template <class F>
     void for_each_array(F&& f) {
-        f(x); f(v); f(m); f(rho); f(p); f(e); f(h); f(c); f(id); f(kind); f(origin);
+        f(x); f(v); f(m); f(rho); f(p); f(e); f(h); f(dhdt); f(c); f(id); f(kind); f(origin);
         f(a); f(dedt); f(vhalf);
     }
 
@@ -61,7 +62,7 @@ struct Particles {
         const std::size_t i = size();
         resize(i + 1);
         x[i] = pos; v[i] = vel; m[i] = mass; rho[i] = density; p[i] = pressure; e[i] = energy;
-        h[i] = smoothing; c[i] = 0.0; id[i] = ident; kind[i] = k; origin[i] = orig;
+        h[i] = smoothing; dhdt[i] = 0.0; c[i] = 0.0; id[i] = ident; kind[i] = k; origin[i] = orig;
         a[i].setZero(); dedt[i] = 0.0; vhalf[i] = vel;
         return i;
     }

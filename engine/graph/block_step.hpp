@@ -69,7 +69,7 @@ void run_block_step(Context& ctx) {
     if (!ctx.prepared) {
         ctx.stage_neighbours();
         ctx.timed(Stage::density, [&] {
-            SummationDensity<D, Kernel> density(parts, ctx.box, ctx.tree, ctx.candidates, ctx.density, ctx.eos);
+            SummationDensity<D, Kernel> density(parts, ctx.box, ctx.tree, ctx.candidates, ctx.density, ctx.eos, ctx.dt);
             const auto left = run_block_dataflow(
                 blocks, deps,
                 [&](std::size_t k) {

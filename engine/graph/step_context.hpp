@@ -37,6 +37,7 @@ inline const char* stage_name(Stage s) {
 struct StageTimers {
     std::array<double, static_cast<int>(Stage::count)> seconds{};
     std::array<std::uint64_t, static_cast<int>(Stage::count)> calls{};
+    std::uint64_t neighbour_rebuilds = 0;  // neighbour stages that queried every particle
 };
 
 template <int D, class Kernel = GaussianKernel<D>>
@@ -94,7 +95,6 @@ struct StepContext {
         timers.calls[static_cast<int>(s)] += 1;
     }
 
-    std::size_t full_rebuilds = 0;  // neighbour stages that queried every particle
     bool rebuild_next = true;
 
     // reads x, h; writes tree, candidates (and, every sort_interval steps, the particle order).
@@ -111,14 +111,14 @@ struct StepContext {
             if (!reuse_neighbours || rebuild_next || !candidates.valid_for(parts.generation)) {
                 tree.build(parts.x, box);
                 query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
-                ++full_rebuilds;
+                ++timers.neighbour_rebuilds;
                 rebuild_next = false;
             }
         });
     }
-    // reads x, m, e, candidates; writes h, rho, p, c
+    // reads x, m, e, dt (the last step's), candidates; writes h, dhdt, rho, p, c
     void stage_density() {
-        timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos)); });
+        timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos, dt)); });
         prepared = true;
     }
     void record_density(const DensityDiagnostics& d) {

@@ -17,7 +17,7 @@
 
 namespace rsph::io {
 
-inline constexpr char checkpoint_magic[8] = {'R', 'S', 'P', 'H', 'C', 'K', 'P', '1'};
+inline constexpr char checkpoint_magic[8] = {'R', 'S', 'P', 'H', 'C', 'K', 'P', '2'};  // 2: with dhdt
 
 template <int D>
 void write_checkpoint(const std::filesystem::path& file, Particles<D>& p, nlohmann::json meta) {

@@ -3,6 +3,11 @@
 //   h_a = h_factor * (m_a / rho_a)^(1/d),   rho_a = sum_b m_b W(|x_ab|, h_a)
 // solved per particle by a safeguarded Newton iteration on h. Boundary particles keep their
 // prescribed state. Afterwards p and c follow from the equation of state.
+// The iteration starts from h as the integration left it, extrapolated with dh/dt of the last
+// step (stages/integrate.hpp); the solve then updates dh/dt with what the extrapolation missed.
+// On smooth flow the first sum is then within the linearised step of the root, so one sum per
+// particle suffices instead of two or three; the root, and so the result, is the same to the
+// tolerance whatever the start.
 // The sums run over a's candidate list; entries beyond the support add exactly zero, so the result
 // does not depend on how much longer than needed the list is (neighbours/candidates.hpp).
 #include <algorithm>
@@ -47,8 +52,8 @@ template <int D, class Kernel>
 class SummationDensity {
 public:
     SummationDensity(Particles<D>& parts, const Box<D>& box, KdTree<D>& tree, NeighbourCandidates& cand,
-                     const DensityParams& prm, const IdealGas& eos)
-        : parts_(parts), box_(box), tree_(tree), cand_(cand), prm_(prm), eos_(eos), need_(parts.size(), 0.0),
+                     const DensityParams& prm, const IdealGas& eos, double dt_moved)
+        : parts_(parts), box_(box), tree_(tree), cand_(cand), prm_(prm), eos_(eos), dt_moved_(dt_moved), need_(parts.size(), 0.0),
           hf_d_(std::pow(prm.h_factor, D)), taylor_step_(0.1 * std::sqrt(prm.tolerance)) {}
 
     // First pass over [begin, end): true if every particle there was solved (none waits for a
@@ -101,7 +106,7 @@ private:
         int max_iterations = 0;
     };
 
-    // Solve particle a from h[a]; false (with need_[a] set) if its list does not cover an
+    // Solve particle a from h[a] (the extrapolated h); false (with need_[a] set) if its list does not cover an
     // iterate's support. The iteration only reads the list, so a re-run after a re-query repeats
     // the same iterates.
     bool solve(std::size_t a, std::vector<double>& r) {
@@ -191,6 +196,9 @@ private:
         c.max_iterations = std::max(c.max_iterations, it);
         c.evaluations += static_cast<std::size_t>(it) + 1;
         c.failed += converged ? 0 : 1;
+        // dh/dt over the last step: the extrapolated rate plus its miss (a repeated solve without a
+        // move adds nothing).
+        if (dt_moved_ > 0.0) parts_.dhdt[a] += (h_of_rho - parts_.h[a]) / dt_moved_;
         parts_.h[a] = h_of_rho;  // consistent with rho even if the iteration did not converge
         parts_.rho[a] = rho;
         parts_.p[a] = eos_.pressure(rho, parts_.e[a]);
@@ -204,6 +212,7 @@ private:
     NeighbourCandidates& cand_;
     const DensityParams& prm_;
     const IdealGas& eos_;
+    const double dt_moved_;  // the step the particles moved since the last solve (0: none)
     // > 0: the radius particle a's list must cover before it can be solved (its list is
     // re-queried); < 0: re-queried, solved
     std::vector<double> need_;
@@ -217,8 +226,8 @@ private:
 template <int D, class Kernel>
 DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdTree<D>& tree,
                                      NeighbourCandidates& cand, const DensityParams& prm,
-                                     const IdealGas& eos) {
-    SummationDensity<D, Kernel> stage(parts, box, tree, cand, prm, eos);
+                                     const IdealGas& eos, double dt_moved = 0.0) {
+    SummationDensity<D, Kernel> stage(parts, box, tree, cand, prm, eos, dt_moved);
     parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) { stage.solve_range(begin, end); });
     return stage.finish();
 }

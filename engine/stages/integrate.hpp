@@ -2,6 +2,8 @@
 // Advance one step. Fluid particles: x += dt x*, v += dt a, e += dt de/dt, where x* is the
 // time-centred velocity of eq. (25) (time_centred) or the old velocity (forward Euler, the paper's
 // choice for SPH). Boundary particles move with their own, fixed velocity.
+// A fluid particle's h is extrapolated with its rate over the last step, h += dt dh/dt: the
+// density stage's iteration then starts next to its root (stages/density.hpp).
 #include <algorithm>
 
 #include "core/box.hpp"
@@ -18,6 +20,7 @@ double integrate_one(Particles<D>& parts, const Box<D>& box, double dt, std::siz
     if (parts.kind[i] == ParticleKind::fluid) {
         parts.v[i] += dt * parts.a[i];
         parts.e[i] += dt * parts.dedt[i];
+        parts.h[i] += dt * parts.dhdt[i];
     }
     if (box.any_periodic()) parts.x[i] = box.wrap(parts.x[i]);
     return dx.norm();

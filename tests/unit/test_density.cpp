@@ -17,6 +17,7 @@
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
 #include "stages/density.hpp"
+#include "stages/integrate.hpp"
 
 using namespace rsph;
 
@@ -233,6 +234,52 @@ TEST_CASE("density: boundary particles keep their prescribed state") {
             CHECK(std::abs(p.rho[i] / rho0 - 1.0) < 1e-3);
             CHECK(p.p[i] == eos.pressure(p.rho[i], p.e[i]));
             CHECK(p.c[i] == eos.sound_speed(p.rho[i], p.p[i]));
+        }
+    }
+}
+
+// A homologous expansion x(t) = x0 (1 + k t) scales the summation density's root exactly,
+// h(t) = h(0) (1 + k t): linear in time, so the h the integration extrapolates with dh/dt of the
+// last step (stages/integrate.hpp) is the root, and from the third solve on one sum per particle
+// suffices (without the extrapolation the 1 % change per step takes two or more).
+TEST_CASE("density: h extrapolated with dh/dt needs one sum per particle on a homologous expansion") {
+    const IdealGas eos{1.4};
+    Box<1> box;
+    box.lo[0] = -100.0;
+    box.hi[0] = 100.0;
+    const double dx = 0.5, k = 1.0, dt = 0.01;
+    for (const bool extrapolate : {true, false}) {
+        CAPTURE(extrapolate);
+        Particles<1> p;
+        for (int i = -40; i <= 40; ++i) {
+            Vec<1> x, v;
+            x[0] = i * dx;
+            v[0] = k * x[0];
+            const std::size_t a = p.append(x, v, 1.0, 0.0, 0.0, 1.0, 0.9 * dx, static_cast<std::uint64_t>(i + 40),
+                                           ParticleKind::fluid);
+            p.vhalf[a] = v;
+        }
+        DensityParams prm;
+        run_density(p, box, prm, eos);
+        const double h0 = p.h[40];
+        for (int step = 1; step <= 5; ++step) {
+            if (!extrapolate) std::fill(p.dhdt.begin(), p.dhdt.end(), 0.0);
+            integrate(p, box, dt);
+            KdTree<1> tree;
+            tree.build(p.x, box);
+            NeighbourCandidates cand;
+            query_candidates<1, GaussianKernel<1>>(tree, p, prm.search_margin, cand);
+            const auto diag = summation_density<1, GaussianKernel<1>>(p, box, tree, cand, prm, eos, dt);
+            CAPTURE(step);
+            CHECK(diag.not_converged == 0);
+            if (step >= 2) {
+                if (extrapolate)
+                    CHECK(diag.evaluations == p.size());
+                else
+                    CHECK(diag.evaluations >= 2 * p.size());
+            }
+            // the root of the expanded lattice: h scales with the positions
+            CHECK(p.h[40] == doctest::Approx(h0 * (1.0 + k * dt * step)).epsilon(1e-9));
         }
     }
 }

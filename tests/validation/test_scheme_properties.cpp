@@ -60,7 +60,7 @@ rsph::Particles<3> run_lattice(const LatticeRun& c, std::size_t* rebuilds = null
         ctx.dt_limit = 1.0;
         graph.run_step();
     }
-    if (rebuilds) *rebuilds = ctx.full_rebuilds;
+    if (rebuilds) *rebuilds = ctx.timers.neighbour_rebuilds;
     return ctx.parts;
 }
 
