@@ -115,26 +115,20 @@ void run_block_step(Context& ctx) {
     ctx.stage_timestep();
     ctx.stage_gradients();
 
-    double moved = 0.0;
     ctx.timed(Stage::pair_forces, [&] {
         const PairForces<D, Kernel> forces(parts, ctx.box, ctx.candidates, ctx.scheme, ctx.dt, ctx.sample_epsilon(),
                                            ctx.body_acceleration, ctx.pair_work,
                                            ctx.uses_gradients() ? &ctx.gradients : nullptr);
         tbb::enumerable_thread_specific<typename PairForces<D, Kernel>::Scratch> scratch;
-        tbb::enumerable_thread_specific<double> max_moved(0.0);
         run_block_dataflow(
             blocks, deps,
             [&](std::size_t k) {
                 forces.run_block(first(k), last(k), scratch.local());
                 return true;
             },
-            [&](std::size_t k) {
-                double& m = max_moved.local();
-                m = std::max(m, integrate_range(parts, ctx.box, ctx.dt, first(k), last(k)));
-            });
-        for (double m : max_moved) moved = std::max(moved, m);
+            [&](std::size_t k) { integrate_range(parts, ctx.box, ctx.dt, first(k), last(k), ctx.candidates.path_lengths()); });
     });
-    ctx.finish_step(moved);
+    ctx.finish_step();
     ctx.stage_boundaries();
 }
 

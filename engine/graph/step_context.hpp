@@ -55,7 +55,8 @@ struct StepContext {
     // Keep the neighbour candidates over steps while their skin covers the motion (see
     // neighbours/candidates.hpp); false: query them afresh every step. Same results either way.
     bool reuse_neighbours = true;
-    double rebuild_fraction = 0.05;  // rebuild all lists when more than this fraction was re-queried
+    double rebuild_fraction = 0.05;  // rebuild all lists when more than this fraction was re-queried or is fast
+    double max_widening = 4.0;       // rebuild when a particle moved more than this many skins since the build
     std::size_t pair_block = pair_block_size;  // particles per block of the pair-once evaluation and the block graph
     // The step as a dataflow over blocks (graph/block_step.hpp) instead of one barrier per stage.
     bool block_graph = false;
@@ -97,9 +98,11 @@ struct StepContext {
 
     bool rebuild_next = true;
 
-    // reads x, h; writes tree, candidates (and, every sort_interval steps, the particle order).
-    // The candidates are rebuilt when the particles changed (added, removed, reordered), when the
-    // last density stage had to re-query many of them, or always if reuse_neighbours is off.
+    // reads x, h, candidates.moved; writes tree, candidates (and, every sort_interval steps, the
+    // particle order). The candidates are rebuilt when the particles changed (added, removed,
+    // reordered), when the last density stage had to re-query many of them, when many moved
+    // fast or the fastest moved more than max_widening skins (neighbours/candidates.hpp), or
+    // always if reuse_neighbours is off; otherwise only the fast particles are re-queried.
     void stage_neighbours() {
         timed(Stage::neighbours, [&] {
             if (sort_interval && step % sort_interval == 0) {
@@ -108,11 +111,20 @@ struct StepContext {
                 // Cells of a quarter support: a run of consecutive particles is a compact clump.
                 spatial_sort(parts, 0.25 * Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, parts.size()))));
             }
-            if (!reuse_neighbours || rebuild_next || !candidates.valid_for(parts.generation)) {
+            bool rebuild = !reuse_neighbours || rebuild_next || !candidates.valid_for(parts.generation);
+            MotionSinceBuild motion;
+            if (!rebuild) {
+                motion = motion_since_build(candidates);
+                rebuild = static_cast<double>(motion.fast) > rebuild_fraction * static_cast<double>(parts.size()) ||
+                          motion.max_moved > max_widening * candidates.min_skin;
+            }
+            if (rebuild) {
                 tree.build(parts.x, box);
                 query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
                 ++timers.neighbour_rebuilds;
                 rebuild_next = false;
+            } else {
+                refresh_fast<D, Kernel>(tree, parts, density.search_margin, motion, candidates);
             }
         });
     }
@@ -155,18 +167,12 @@ struct StepContext {
         timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work,
                                                                   uses_gradients() ? &gradients : nullptr, pair_block); });
     }
-    // reads vhalf, a, dedt; writes x, v, e
+    // reads vhalf, a, dedt, dhdt; writes x, v, e, h, candidates.moved
     void stage_integrate() {
-        double moved = 0.0;
-        timed(Stage::integrate, [&] { moved = integrate(parts, box, dt); });
-        finish_step(moved);
+        timed(Stage::integrate, [&] { integrate(parts, box, dt, candidates.path_lengths()); });
+        finish_step();
     }
-    // The bookkeeping after the particles moved (by at most max_displacement).
-    void finish_step(double max_displacement) {
-        // Rebuild before the skin runs out everywhere: re-querying nearly every particle alone in
-        // the density stage costs more than one grouped query (fast flows such as the jet).
-        if (candidates.skin_spent_after(max_displacement)) rebuild_next = true;
-        candidates.moved(max_displacement);
+    void finish_step() {
         time += dt;
         ++step;
         prepared = false;

@@ -1,12 +1,23 @@
 #pragma once
 // Neighbour candidates: for each particle a, every particle within support(h_a) * margin, found
 // with the kd-tree. The margin lets the smoothing-length iteration grow h without a new query,
-// and lets the lists serve several steps while the particles move (a Verlet skin): a list queried
-// with radius R stays complete within R - 2 (drift since its query), where `drift` sums the
-// largest displacement of any particle over the steps. A particle whose h outgrows what its list
-// guarantees is re-queried on its own (stages/density.hpp), from the tree of the last rebuild
-// (see requery); the step context rebuilds everything
-// when particles were added, removed or reordered, or when too many needed a re-query.
+// and lets the lists serve several steps while the particles move (a Verlet skin).
+//
+// Kept lists and fast particles. Each particle's path length since the tree was built is summed
+// (`moved`, written by the integration). Particles that moved less than `slow_limit` (half the
+// skin) are slow; the others are fast. For a slow pair, |x_a - x_b| has shrunk since a's list was
+// queried by at most a's own path since then plus the most any slow particle moved, so a's list
+// holds every slow b within
+//     radius_a - (moved_a - moved_at_query_a) - slow_moved.
+// Fast particles are re-queried at the start of every step (refresh_fast), all with one radius
+// that covers every particle's margin * support, and each is inserted into the lists of the slow
+// particles it finds that lack it: a slow list then also holds every fast particle within that
+// radius, so guaranteed(a) is the smaller of the two bounds. A list queried in the current step
+// (rebuild, fast re-query, or the density stage's re-query when h outgrows the guarantee,
+// stages/density.hpp) is exact. Only the particles that move need work each step, so a flow
+// where few particles move fast (the free jet) keeps its lists for many steps; the step context
+// rebuilds everything when particles were added, removed or reordered, when too many are fast or
+// needed a re-query, or when the fastest moved so far that the re-queries get wide.
 //
 // Every loop over the lists skips the entries that do not interact (neighbour_lists.hpp), and the
 // lists are ascending, so the sums over partners, and the results of a run, are the same however
@@ -21,7 +32,11 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <utility>
 #include <vector>
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include "core/box.hpp"
 #include "core/parallel.hpp"
@@ -33,22 +48,26 @@ namespace rsph {
 struct NeighbourCandidates {
     std::vector<std::vector<std::uint32_t>> list;  // ascending indices, includes the particle itself
     std::vector<double> radius;                    // the radius each list was queried with
-    std::vector<double> drift_at_query;            // `drift` when each list was queried
-    double drift = 0.0;           // sum over steps of the largest displacement of any particle
-    double drift_at_build = 0.0;  // `drift` when the tree was built
-    double min_skin = 0.0;        // smallest radius - support(h) at the last full query
+    std::vector<double> moved;                     // path length since the tree was built
+    std::vector<double> moved_at_query;            // `moved` when each list was queried
+    std::vector<std::uint64_t> round_of_query;     // the step (`round`) each list was queried in
+    std::uint64_t round = 0;                       // neighbour stages so far
+    double min_skin = 0.0;    // smallest radius - support(h) at the last full query
+    double slow_limit = 0.0;  // particles that moved more than this since the build are fast
+    double slow_moved = 0.0;  // the most any slow particle moved since the build
+    double max_moved = 0.0;   // the most any particle moved since the build (widens tree queries)
+    double fast_radius = std::numeric_limits<double>::infinity();  // of the fast lists this step (inf: none)
+    std::size_t fast = 0;     // fast particles this step
+    std::size_t fast_inserted = 0;  // entries of fast particles inserted into slow lists this step
     std::uint64_t generation = ~std::uint64_t{0};  // Particles::generation the lists index into
 
     bool valid_for(std::uint64_t particle_generation) const { return generation == particle_generation; }
     // Every b with |x_a - x_b| < guaranteed(a) is in list[a].
-    double guaranteed(std::size_t a) const { return radius[a] - 2.0 * (drift - drift_at_query[a]); }
-    // Whether one more step moving particles by `max_displacement` would use up the skin of the
-    // last full query everywhere (every list would then need a re-query).
-    bool skin_spent_after(double max_displacement) const {
-        return 2.0 * (drift + max_displacement - drift_at_build) > min_skin;
+    double guaranteed(std::size_t a) const {
+        if (round_of_query[a] == round) return radius[a];
+        return std::min(radius[a] - (moved[a] - moved_at_query[a]) - slow_moved, fast_radius);
     }
-    // A step moved no particle further than `max_displacement`.
-    void moved(double max_displacement) { drift += max_displacement; }
+    double* path_lengths() { return moved.data(); }
 };
 
 inline constexpr std::size_t candidate_group_size = 8;
@@ -67,8 +86,12 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
     const Box<D>& box = tree.box();
     cand.list.resize(n);
     cand.radius.resize(n);
-    cand.drift_at_query.assign(n, cand.drift);
-    cand.drift_at_build = cand.drift;
+    cand.moved.assign(n, 0.0);
+    cand.moved_at_query.assign(n, 0.0);
+    cand.round_of_query.assign(n, ++cand.round);
+    cand.slow_moved = cand.max_moved = 0.0;
+    cand.fast_radius = std::numeric_limits<double>::infinity();
+    cand.fast = cand.fast_inserted = 0;
     cand.generation = parts.generation;
     const std::size_t groups = (n + candidate_group_size - 1) / candidate_group_size;
     parallel_for_chunks(groups, [&](std::size_t g0, std::size_t g1) {
@@ -136,17 +159,18 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
         }
     });
     cand.min_skin = parallel_min(n, [&](std::size_t i) { return cand.radius[i] - Kernel::support(parts.h[i]); });
+    cand.slow_limit = 0.5 * cand.min_skin;
 }
 
 // Re-query particle a alone with radius `radius` at the current positions. The tree holds the
-// positions of its build; every particle has moved by at most the drift since, so the tree is
+// positions of its build; no particle has moved further than max_moved since, so the tree is
 // asked for a ball that much wider and the answer filtered at the current positions.
 template <int D>
 void requery(const KdTree<D>& tree, const std::vector<Vec<D>>& x, std::size_t a, double radius,
              NeighbourCandidates& cand) {
     const Box<D>& box = tree.box();
     std::vector<std::uint32_t> near;
-    query_one(tree, x[a], radius + (cand.drift - cand.drift_at_build), near);
+    query_one(tree, x[a], radius + cand.max_moved, near);
     const double r2 = radius * radius;
     std::size_t count = 0;
     for (const std::uint32_t j : near) count += box.displacement(x[a], x[j]).squaredNorm() < r2;
@@ -157,7 +181,69 @@ void requery(const KdTree<D>& tree, const std::vector<Vec<D>>& x, std::size_t a,
     for (const std::uint32_t j : near)
         if (box.displacement(x[a], x[j]).squaredNorm() < r2) l.push_back(j);
     cand.radius[a] = radius;
-    cand.drift_at_query[a] = cand.drift;
+    cand.moved_at_query[a] = cand.moved[a];
+    cand.round_of_query[a] = cand.round;
+}
+
+// How far the particles moved since the build, for the decision to rebuild or to refresh.
+struct MotionSinceBuild {
+    std::size_t fast = 0;  // particles that moved more than slow_limit
+    double max_moved = 0.0;
+};
+
+inline MotionSinceBuild motion_since_build(const NeighbourCandidates& cand) {
+    const std::size_t n = cand.moved.size();
+    return {parallel_count(n, [&](std::size_t i) { return cand.moved[i] > cand.slow_limit ? 1 : 0; }),
+            parallel_max(n, [&](std::size_t i) { return cand.moved[i]; })};
+}
+
+// The start of a step on kept lists: re-query every fast particle at the current positions with
+// one radius covering every particle's margin * support, and insert it into the lists of the
+// slow particles it finds that lack it (in sorted order, so the lists do not depend on the
+// thread count). See the top of the file for what the lists then guarantee.
+template <int D, class Kernel>
+void refresh_fast(const KdTree<D>& tree, const Particles<D>& parts, double margin, const MotionSinceBuild& motion,
+                  NeighbourCandidates& cand) {
+    const std::size_t n = parts.size();
+    ++cand.round;
+    cand.max_moved = motion.max_moved;
+    cand.slow_moved = parallel_max(n, [&](std::size_t i) { return cand.moved[i] > cand.slow_limit ? 0.0 : cand.moved[i]; });
+    std::vector<std::uint32_t> fast;
+    fast.reserve(motion.fast);
+    for (std::size_t i = 0; i < n; ++i)
+        if (cand.moved[i] > cand.slow_limit) fast.push_back(static_cast<std::uint32_t>(i));
+    cand.fast = fast.size();
+    cand.fast_inserted = 0;
+    if (fast.empty()) {
+        cand.fast_radius = std::numeric_limits<double>::infinity();
+        return;
+    }
+    cand.fast_radius = margin * Kernel::support(parallel_max(n, [&](std::size_t i) { return parts.h[i]; }));
+    using Missing = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+    tbb::enumerable_thread_specific<Missing> missing;
+    parallel_for_chunks(fast.size(), [&](std::size_t k0, std::size_t k1) {
+        for (std::size_t k = k0; k < k1; ++k) requery(tree, parts.x, fast[k], cand.fast_radius, cand);
+    });
+    parallel_for_chunks(fast.size(), [&](std::size_t k0, std::size_t k1) {
+        Missing& out = missing.local();
+        for (std::size_t k = k0; k < k1; ++k) {
+            const std::uint32_t b = fast[k];
+            for (const std::uint32_t a : cand.list[b]) {
+                if (a == b || cand.moved[a] > cand.slow_limit) continue;
+                const auto& la = cand.list[a];
+                if (!std::binary_search(la.begin(), la.end(), b)) out.emplace_back(a, b);
+            }
+        }
+    });
+    Missing all;
+    for (auto& m : missing) all.insert(all.end(), m.begin(), m.end());
+    std::sort(all.begin(), all.end());
+    for (const auto& [a, b] : all) {
+        auto& la = cand.list[a];
+        if (la.size() == la.capacity()) la.reserve(la.size() + la.size() / 16 + 1);  // not doubled
+        la.insert(std::lower_bound(la.begin(), la.end(), b), b);
+    }
+    cand.fast_inserted = all.size();
 }
 
 }  // namespace rsph

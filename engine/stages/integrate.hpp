@@ -12,9 +12,10 @@
 
 namespace rsph {
 
-// Advance particle i; returns its displacement.
+// Advance particle i, adding its displacement to path[i] (the neighbour lists' record of how far
+// each particle moved, neighbours/candidates.hpp) unless path is null.
 template <int D>
-double integrate_one(Particles<D>& parts, const Box<D>& box, double dt, std::size_t i) {
+void integrate_one(Particles<D>& parts, const Box<D>& box, double dt, std::size_t i, double* path) {
     const Vec<D> dx = dt * (parts.kind[i] == ParticleKind::fluid ? parts.vhalf[i] : parts.v[i]);
     parts.x[i] += dx;
     if (parts.kind[i] == ParticleKind::fluid) {
@@ -23,21 +24,18 @@ double integrate_one(Particles<D>& parts, const Box<D>& box, double dt, std::siz
         parts.h[i] += dt * parts.dhdt[i];
     }
     if (box.any_periodic()) parts.x[i] = box.wrap(parts.x[i]);
-    return dx.norm();
+    if (path) path[i] += dx.norm();
 }
 
-// Advance [begin, end); returns the largest displacement there.
 template <int D>
-double integrate_range(Particles<D>& parts, const Box<D>& box, double dt, std::size_t begin, std::size_t end) {
-    double m = 0.0;
-    for (std::size_t i = begin; i < end; ++i) m = std::max(m, integrate_one(parts, box, dt, i));
-    return m;
+void integrate_range(Particles<D>& parts, const Box<D>& box, double dt, std::size_t begin, std::size_t end,
+                     double* path = nullptr) {
+    for (std::size_t i = begin; i < end; ++i) integrate_one(parts, box, dt, i, path);
 }
 
-// Returns the largest displacement of any particle (for the neighbour lists' skin).
 template <int D>
-double integrate(Particles<D>& parts, const Box<D>& box, double dt) {
-    return parallel_max(parts.size(), [&](std::size_t i) { return integrate_one(parts, box, dt, i); });
+void integrate(Particles<D>& parts, const Box<D>& box, double dt, double* path = nullptr) {
+    parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) { integrate_range(parts, box, dt, begin, end, path); });
 }
 
 }  // namespace rsph

@@ -194,28 +194,41 @@ void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t s
         };
         const NeighbourStats st = check_partners(parts, want);
 
-        // The lists kept over a step: every particle moves by up to `step` (some across periodic
-        // faces); those whose lists no longer guarantee their support are re-queried from the
-        // tree of the old positions (as the density stage does), the rest are reused, and the
-        // partners still equal brute force at the new positions.
+        // The lists kept over steps: most particles move a little, every third one fast (some
+        // across periodic faces). After each step the fast ones are re-queried and inserted into
+        // the slow lists (refresh_fast, the neighbour stage on kept lists), particles whose lists
+        // no longer guarantee their support are re-queried from the tree of the old positions
+        // (as the density stage does), and the partners still equal brute force.
         auto moved = parts;
-        const double step = 0.05 * h0;
         std::uniform_real_distribution<double> u(-1.0, 1.0);
-        for (std::size_t i = 0; i < n; ++i) {
-            Vec<D> d;
-            for (int k = 0; k < D; ++k) d[k] = u(rng);
-            moved.x[i] = box.wrap(moved.x[i] + (step / std::sqrt(static_cast<double>(D))) * d);
-        }
-        cand.moved(step);
-        std::size_t requeried = 0;
-        for (std::size_t i = 0; i < n; ++i)
-            if (GaussianKernel<D>::support(moved.h[i]) > cand.guaranteed(i)) {
-                requery(tree, moved.x, i, GaussianKernel<D>::support(moved.h[i]) * margin, cand);
-                ++requeried;
+        std::size_t requeried = 0, fast = 0, inserted = 0;
+        for (int s = 0; s < 3; ++s) {
+            CAPTURE(s);
+            for (std::size_t i = 0; i < n; ++i) {
+                const double step = (i % 3 == 0 ? 0.3 : 0.01) * h0;
+                Vec<D> d;
+                for (int k = 0; k < D; ++k) d[k] = u(rng);
+                d *= step / std::sqrt(static_cast<double>(D));
+                moved.x[i] = box.wrap(moved.x[i] + d);
+                cand.moved[i] += d.norm();
             }
-        if (margin == 1.0) CHECK(requeried == n);  // no skin: every list is re-queried
-        if (margin == 1.2) CHECK(requeried == 0);  // the skin covers the motion
-        check_partners(moved, brute_pairs(box, moved));
+            refresh_fast<D, GaussianKernel<D>>(tree, moved, margin, motion_since_build(cand), cand);
+            fast = cand.fast;
+            inserted += cand.fast_inserted;
+            for (std::size_t i = 0; i < n; ++i)
+                if (GaussianKernel<D>::support(moved.h[i]) > cand.guaranteed(i)) {
+                    requery(tree, moved.x, i, GaussianKernel<D>::support(moved.h[i]) * margin, cand);
+                    ++requeried;
+                }
+            check_partners(moved, brute_pairs(box, moved));
+        }
+        if (margin == 1.0) CHECK(fast == n);  // no skin: every particle that moved is fast
+        if (margin == 1.2) {                    // the skin covers the slow ones' motion
+            CHECK(fast > 0);
+            CHECK(fast <= n / 3 + 1);
+            CHECK(inserted > 0);  // fast particles reached slow ones that did not list them
+            CHECK(requeried == 0);
+        }
         tree.build(parts.x, box);
         if (margin == 1.0) CHECK(st.extras > 0);  // variable h: some partners only reach from their side
     }
