@@ -6,9 +6,9 @@
 // Kept lists and fast particles. Each particle's path length since the tree was built is summed
 // (`moved`, written by the integration). Particles that moved less than `slow_limit` (half the
 // skin) are slow; the others are fast. For a slow pair, |x_a - x_b| has shrunk since a's list was
-// queried by at most a's own path since then plus the most any slow particle moved, so a's list
-// holds every slow b within
-//     radius_a - (moved_a - moved_at_query_a) - slow_moved.
+// queried by at most a's own path plus the most any slow particle moved (both since the build,
+// an upper bound that needs no per-list record), so a's list holds every slow b within
+//     radius_a - moved_a - slow_moved.
 // Fast particles are re-queried at the start of every step (refresh_fast), all with one radius
 // that covers every particle's margin * support, and each is inserted into the lists of the slow
 // particles it finds that lack it: a slow list then also holds every fast particle within that
@@ -49,9 +49,8 @@ struct NeighbourCandidates {
     std::vector<std::vector<std::uint32_t>> list;  // ascending indices, includes the particle itself
     std::vector<double> radius;                    // the radius each list was queried with
     std::vector<double> moved;                     // path length since the tree was built
-    std::vector<double> moved_at_query;            // `moved` when each list was queried
-    std::vector<std::uint64_t> round_of_query;     // the step (`round`) each list was queried in
-    std::uint64_t round = 0;                       // neighbour stages so far
+    std::vector<std::uint32_t> round_of_query;     // the step (`round`) each list was queried in
+    std::uint32_t round = 0;                       // neighbour stages so far (wraps harmlessly: a rebuild resets every list's)
     double min_skin = 0.0;    // smallest radius - support(h) at the last full query
     double slow_limit = 0.0;  // particles that moved more than this since the build are fast
     double slow_moved = 0.0;  // the most any slow particle moved since the build
@@ -65,7 +64,7 @@ struct NeighbourCandidates {
     // Every b with |x_a - x_b| < guaranteed(a) is in list[a].
     double guaranteed(std::size_t a) const {
         if (round_of_query[a] == round) return radius[a];
-        return std::min(radius[a] - (moved[a] - moved_at_query[a]) - slow_moved, fast_radius);
+        return std::min(radius[a] - moved[a] - slow_moved, fast_radius);
     }
     double* path_lengths() { return moved.data(); }
 };
@@ -87,7 +86,6 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
     cand.list.resize(n);
     cand.radius.resize(n);
     cand.moved.assign(n, 0.0);
-    cand.moved_at_query.assign(n, 0.0);
     cand.round_of_query.assign(n, ++cand.round);
     cand.slow_moved = cand.max_moved = 0.0;
     cand.fast_radius = std::numeric_limits<double>::infinity();
@@ -181,7 +179,6 @@ void requery(const KdTree<D>& tree, const std::vector<Vec<D>>& x, std::size_t a,
     for (const std::uint32_t j : near)
         if (box.displacement(x[a], x[j]).squaredNorm() < r2) l.push_back(j);
     cand.radius[a] = radius;
-    cand.moved_at_query[a] = cand.moved[a];
     cand.round_of_query[a] = cand.round;
 }
 
