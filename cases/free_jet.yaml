@@ -10,5 +10,5 @@ ambient: {p: 101000.0, T: 273.0}
 jet: {p: 101000.0, T: 273.0}
 t_end: 3.0
 output.interval: 0.5
-checkpoint.interval: 0.25
+checkpoint.interval: 0.1
 scheme: rsph

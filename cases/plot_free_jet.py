@@ -3,8 +3,9 @@
 
 usage: plot_free_jet.py OUT_DIR RUN [RUN ...]   (RUN: a folder under OUT_DIR written by rsph run)
 Prints the Markdown table of jet-front distances (jet_front.csv of each run) and writes
-OUT_DIR/free_jet_slices.png: the slab -9 m < y < 9 m seen from the front at the last two output
-times, jet gas (Origin 1) red, ambient blue.
+OUT_DIR/free_jet_slices.png: the slab -9 m < y < 9 m seen from the front at the paper's times
+1.5 s and 3.0 s where the runs have snapshots there, else at the last two output times; jet gas
+(Origin 1) red, ambient blue.
 """
 import csv
 import glob
@@ -30,7 +31,14 @@ for k, t in enumerate(times, start=1):
     cells = [f"{float(fronts[r][k]['jet_front']):.1f}" for r in runs]
     print(f"| {float(t):g} | " + " | ".join(cells) + f" | {float(fronts[runs[0]][k]['momentum_estimate']):.1f} |")
 
-shown = sorted(glob.glob(os.path.join(out, runs[0], "snapshot_*.h5")))[-2:]
+def snapshot_time(path):
+    with h5py.File(path, "r") as f:
+        return float(f["Header"].attrs["Time"])
+
+
+snaps = sorted(glob.glob(os.path.join(out, runs[0], "snapshot_*.h5")))
+paper = [s for s in snaps if any(abs(snapshot_time(s) - t) < 1e-9 for t in (1.5, 3.0))]
+shown = paper if len(paper) == 2 else snaps[-2:]
 fig, axes = plt.subplots(len(shown), len(runs), figsize=(3.2 * len(runs), 5.5 * len(shown)), squeeze=False)
 for row, snap in enumerate(shown):
     name = os.path.basename(snap)

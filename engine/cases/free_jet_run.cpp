@@ -50,6 +50,9 @@ nlohmann::json summary(const io::Params& params, const FreeJetResult& r, const F
     nlohmann::json j = run_summary(params, free_jet_schema(),
                                    {"free_jet", r.failure, r.steps, r.time, r.wall_seconds, opt.threads, &r.timers});
     j["particle_updates_per_second"] = r.updates_per_second;
+    // a run continued with --restart: its own wall time plus that of the runs before it, each up
+    // to the checkpoint it was continued from
+    j["wall_seconds_total"] = r.wall_seconds_before + r.wall_seconds;
     std::size_t fluid = 0;
     for (auto k : r.final_state.kind) fluid += k == ParticleKind::fluid;
     j["particles"] = {{"max", r.max_particles}, {"final", r.final_state.size()}, {"final_fluid", fluid},
@@ -97,6 +100,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         ctx.time = meta.at("time").get<double>();
         ctx.step = meta.at("step").get<std::uint64_t>();
         ctx.dt = meta.at("dt").get<double>();  // the density stage's h extrapolation reads it
+        res.wall_seconds_before = meta.at("wall_seconds").get<double>();
         bc.next_id = meta.at("next_id").get<std::uint64_t>();
         bc.injected = meta.at("injected").get<std::uint64_t>();
         bc.removed = meta.at("removed").get<std::uint64_t>();
@@ -140,12 +144,14 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
             io::write_text_atomic(*opt.out / "jet_front.csv", csv.str());
         }
     };
+    const auto t0 = std::chrono::steady_clock::now();
     auto on_checkpoint = [&](Context& c, Particles<3>& raw) {
         if (!out) return;
         nlohmann::json meta;
         meta["time"] = c.time;
         meta["step"] = c.step;
         meta["dt"] = c.dt;
+        meta["wall_seconds"] = res.wall_seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         meta["next_id"] = bc.next_id;
         meta["injected"] = bc.injected;
         meta["removed"] = bc.removed;
@@ -163,7 +169,6 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     ctl.output_interval = params.real("output.interval");
     ctl.checkpoint_interval = params.real("checkpoint.interval");
     Progress progress(opt.progress, opt.progress_every);
-    const auto t0 = std::chrono::steady_clock::now();
     try {
         run_loop(ctx, ctl, on_output, progress, on_checkpoint);
     } catch (const RunFailure& f) {

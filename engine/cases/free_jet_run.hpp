@@ -26,6 +26,7 @@ struct FreeJetResult {
     std::uint64_t steps = 0, injected = 0, removed = 0;
     std::size_t max_particles = 0;
     double time = 0.0, wall_seconds = 0.0, updates_per_second = 0.0;
+    double wall_seconds_before = 0.0;  // of the runs this one continues (--restart), up to their checkpoint
     double inlet_mass_flux = 0.0;  // measured: injected mass / time
     Particles<3> final_state;
     StageTimers timers;
