@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -48,11 +49,14 @@ void for_each_partner(const Particles<D>& parts, const Box<D>& box, const std::v
     }
 }
 
-// `visit(a, b, dx_ab, r)` is called once for every partner b of every a (so a stage that needs
-// each pair's geometry, the signal speed, can ride on this pass).
+// A stage that needs a maximum over each particle's pairs (the signal speed) rides on this pass:
+// visit.pair(a, b, dx_ab, r) gives pair (a, b)'s value for a, once for every partner b of every
+// a, and visit.store(a, v) folds the largest of a's values into a's result. The maximum is kept in
+// a register over a's partners, not re-read from memory after every pair.
 struct NoVisit {
     template <class... T>
-    void operator()(const T&...) const {}
+    double pair(const T&...) const { return 0.0; }
+    void store(std::size_t, double) const {}
 };
 
 // One range's part of the pass over all pairs after the density stage: visits the partners of
@@ -63,17 +67,22 @@ std::size_t interactions_range(const Particles<D>& parts, const Box<D>& box, con
                                std::size_t begin, std::size_t end, Visit& visit,
                                std::vector<std::pair<std::uint32_t, std::uint32_t>>& extras) {
     std::size_t count = 0;
-    for (std::size_t b = begin; b < end; ++b)
+    for (std::size_t b = begin; b < end; ++b) {
+        double best = -std::numeric_limits<double>::infinity();
         for_each_partner<D, Kernel>(parts, box, cand.list[b], b, [&](std::uint32_t a, const Vec<D>& dx, double r) {
-            visit(b, a, dx, r);
+            best = std::max(best, visit.pair(b, a, dx, r));
             ++count;
             // a's list holds b if b is inside what it guarantees; that covers support(h_a) (the
-            // density stage sees to it), so only a partner with the larger h can be missing.
-            if (parts.h[a] >= parts.h[b] || r < cand.guaranteed(a)) return;
+            // density stage sees to it), so only a partner with the larger h can be missing. The
+            // support test first: it needs no more of a's data.
+            const double ha = parts.h[a];
+            if (ha >= parts.h[b] || r < Kernel::support(ha) || r < cand.guaranteed(a)) return;
             const auto& la = cand.list[a];
             if (!std::binary_search(la.begin(), la.end(), static_cast<std::uint32_t>(b)))
                 extras.emplace_back(a, static_cast<std::uint32_t>(b));
         });
+        visit.store(b, best);
+    }
     return count;
 }
 
@@ -89,7 +98,7 @@ NeighbourStats insert_extras(const Particles<D>& parts, const Box<D>& box, Neigh
         if (la.size() == la.capacity()) la.reserve(la.size() + la.size() / 16 + 1);  // not doubled
         la.insert(std::lower_bound(la.begin(), la.end(), b), b);
         const Vec<D> dx = box.displacement(parts.x[a], parts.x[b]);
-        visit(a, b, dx, dx.norm());
+        visit.store(a, visit.pair(a, b, dx, dx.norm()));
     }
     NeighbourStats st;
     st.extras = extras.size();

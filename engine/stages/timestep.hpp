@@ -29,15 +29,13 @@ template <int D>
 struct SignalSpeedVisitor {
     const Particles<D>& parts;
     std::vector<double>& vsig;
-    void operator()(std::size_t a, std::size_t b, const Vec<D>& dx, double r) const {
+    double pair(std::size_t a, std::size_t b, const Vec<D>& dx, double r) const {
         // A receding pair adds nothing to c_a + c_b (bitwise: 3 max(0, -w) is +0), so the division
         // in w is only done for approaching ones.
-        if ((parts.v[a] - parts.v[b]).dot(dx) >= 0.0) {
-            vsig[a] = std::max(vsig[a], parts.c[a] + parts.c[b]);
-            return;
-        }
-        vsig[a] = std::max(vsig[a], pair_signal_speed(parts, a, b, dx, r));
+        if ((parts.v[a] - parts.v[b]).dot(dx) >= 0.0) return parts.c[a] + parts.c[b];
+        return pair_signal_speed(parts, a, b, dx, r);
     }
+    void store(std::size_t a, double v) const { vsig[a] = std::max(vsig[a], v); }
 };
 
 template <int D>
