@@ -3,10 +3,15 @@
 // truncated kernel in d dimensions, so that its integral over the support is exactly 1
 // (eq. 19's 1/(h sqrt(pi))^d is the untruncated one; they differ by ~2e-5 in 1D).
 //
+// exp(-q^2) is kernel_exp (kernels/kernel_exp.hpp): within 2 ulp of std::exp, and vectorisable.
+//
 // A kernel is a small stateless type: support(h), w(r, h), dw_dr(r, h), dw_dh(r, h).
 // Stages take the kernel as a template parameter, so a Wendland or cubic spline can replace it.
 #include <cmath>
+#include <cstddef>
 #include <numbers>
+
+#include "kernels/kernel_exp.hpp"
 
 namespace rsph {
 
@@ -40,14 +45,14 @@ struct GaussianKernel {
     static double w(double r, double h) {
         const double q = r / h;
         if (q > support_factor) return 0.0;
-        return norm() / hpow(h) * std::exp(-q * q);
+        return norm() / hpow(h) * kernel_exp(-q * q);
     }
 
     // eq. (20): grad w = dw_dr * (x - x') / r
     static double dw_dr(double r, double h) {
         const double q = r / h;
         if (q > support_factor) return 0.0;
-        return -2.0 * q / h * norm() / hpow(h) * std::exp(-q * q);
+        return -2.0 * q / h * norm() / hpow(h) * kernel_exp(-q * q);
     }
 
     // dw_dr with the per-particle factors precomputed: inv_h = 1/h, factor = grad_factor(h).
@@ -56,7 +61,7 @@ struct GaussianKernel {
     static double dw_dr(double r, double inv_h, double factor) {
         const double q = r * inv_h;
         if (q > support_factor) return 0.0;
-        return factor * r * std::exp(-q * q);
+        return factor * r * kernel_exp(-q * q);
     }
 
     // w and d w / d h at fixed r together (one exp), for the Newton iteration on h.
@@ -66,7 +71,7 @@ struct GaussianKernel {
             w_out = dwdh_out = 0.0;
             return;
         }
-        w_out = norm() / hpow(h) * std::exp(-q * q);
+        w_out = norm() / hpow(h) * kernel_exp(-q * q);
         dwdh_out = w_out * (2.0 * q * q - D) / h;
     }
 
@@ -77,15 +82,28 @@ struct GaussianKernel {
             w_out = dwdh_out = 0.0;
             return;
         }
-        w_out = w0 * std::exp(-q * q);
+        w_out = w0 * kernel_exp(-q * q);
         dwdh_out = w_out * (2.0 * q * q - D) * inv_h;
+    }
+
+    // The same over arrays, in a loop the compiler vectorises (the sums over them stay with the
+    // caller, in its order).
+    static void w_and_dw_dh(const double* r, std::size_t n, double inv_h, double w0, double* w_out, double* dwdh_out) {
+        for (std::size_t k = 0; k < n; ++k) {
+            const double q = r[k] * inv_h;
+            // No branch: every entry is evaluated (kernel_exp stays finite far beyond the support)
+            // and those beyond it are masked to 0.
+            const double w = (q > support_factor ? 0.0 : w0) * kernel_exp(-q * q);
+            w_out[k] = w;
+            dwdh_out[k] = w * (2.0 * q * q - D) * inv_h;
+        }
     }
 
     // d w / d h at fixed r, for the Newton iteration on h.
     static double dw_dh(double r, double h) {
         const double q = r / h;
         if (q > support_factor) return 0.0;
-        return norm() / hpow(h) * std::exp(-q * q) * (2.0 * q * q - D) / h;
+        return norm() / hpow(h) * kernel_exp(-q * q) * (2.0 * q * q - D) / h;
     }
 };
 

@@ -59,9 +59,9 @@ public:
     // First pass over [begin, end): true if every particle there was solved (none waits for a
     // re-query in finish()).
     bool solve_range(std::size_t begin, std::size_t end) {
-        std::vector<double>& r = scratch_.local();
+        Scratch& s = scratch_.local();
         bool all = true;
-        for (std::size_t a = begin; a < end; ++a) all = solve(a, r) && all;
+        for (std::size_t a = begin; a < end; ++a) all = solve(a, s) && all;
         return all;
     }
 
@@ -75,13 +75,13 @@ public:
                 if (need_[a] > 0.0) redo.push_back(static_cast<std::uint32_t>(a));
             if (redo.empty()) break;
             parallel_for_chunks(redo.size(), [&](std::size_t begin, std::size_t end) {
-                std::vector<double>& r = scratch_.local();
+                Scratch& s = scratch_.local();
                 for (std::size_t k = begin; k < end; ++k) {
                     const std::size_t a = redo[k];
                     const double radius = std::max(need_[a], Kernel::support(parts_.h[a])) * prm_.search_margin;
                     need_[a] = -1.0;
                     requery(tree_, parts_.x, a, radius, cand_);
-                    solve(a, r);
+                    solve(a, s);
                 }
             });
         }
@@ -101,6 +101,10 @@ public:
     bool requeried(std::size_t a) const { return need_[a] < 0.0; }
 
 private:
+    // per thread: a's distances and masses, then the kernel values of one sum
+    struct Scratch {
+        std::vector<double> r, m, w, dwdh;
+    };
     struct Counts {
         std::size_t failed = 0, evaluations = 0;
         int max_iterations = 0;
@@ -109,7 +113,7 @@ private:
     // Solve particle a from h[a] (the extrapolated h); false (with need_[a] set) if its list does not cover an
     // iterate's support. The iteration only reads the list, so a re-run after a re-query repeats
     // the same iterates.
-    bool solve(std::size_t a, std::vector<double>& r) {
+    bool solve(std::size_t a, Scratch& s) {
         if (parts_.kind[a] != ParticleKind::fluid) {  // prescribed state; its list must still cover h
             if (Kernel::support(parts_.h[a]) > cand_.guaranteed(a)) {
                 need_[a] = Kernel::support(parts_.h[a]);
@@ -119,8 +123,16 @@ private:
         }
         const double guaranteed = cand_.guaranteed(a);
         const auto& list = cand_.list[a];
-        r.resize(list.size());
-        for (std::size_t k = 0; k < r.size(); ++k) r[k] = box_.displacement(parts_.x[a], parts_.x[list[k]]).norm();
+        const std::size_t nl = list.size();
+        s.r.resize(nl);
+        s.m.resize(nl);
+        s.w.resize(nl);
+        s.dwdh.resize(nl);
+        const auto& r = s.r;
+        for (std::size_t k = 0; k < nl; ++k) {
+            s.r[k] = box_.displacement(parts_.x[a], parts_.x[list[k]]).norm();
+            s.m[k] = parts_.m[list[k]];
+        }
         const double ma = parts_.m[a];
         double h = parts_.h[a];
         double rho = 0.0;
@@ -142,12 +154,10 @@ private:
             double drho_dh = 0.0;
             rho = 0.0;
             const double inv_h = 1.0 / h, w0 = Kernel::norm() / Kernel::hpow(h);
-            for (std::size_t k = 0; k < r.size(); ++k) {
-                const double mb = parts_.m[list[k]];
-                double w, dwdh;
-                Kernel::w_and_dw_dh(r[k], inv_h, w0, w, dwdh);
-                rho += mb * w;
-                drho_dh += mb * dwdh;
+            Kernel::w_and_dw_dh(s.r.data(), nl, inv_h, w0, s.w.data(), s.dwdh.data());
+            for (std::size_t k = 0; k < nl; ++k) {
+                rho += s.m[k] * s.w[k];
+                drho_dh += s.m[k] * s.dwdh[k];
             }
             h_of_rho = h;
             const double target = ma * hf_d_ / std::pow(h, D);  // density the current h asks for
@@ -220,7 +230,7 @@ private:
     static constexpr double bracket_tolerance = 1e-13;
     const double taylor_step_;
     tbb::enumerable_thread_specific<Counts> counts_;
-    tbb::enumerable_thread_specific<std::vector<double>> scratch_;
+    tbb::enumerable_thread_specific<Scratch> scratch_;
 };
 
 template <int D, class Kernel>

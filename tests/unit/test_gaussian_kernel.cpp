@@ -2,9 +2,13 @@
 // dimensions, compact support, derivatives that match finite differences, and the central value.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <numbers>
+#include <vector>
 
 #include "kernels/gaussian.hpp"
 
@@ -168,6 +172,49 @@ TEST_CASE_TEMPLATE("gaussian kernel: w_and_dw_dh with precomputed factors equals
             CHECK(std::abs(w - K::w(q * h, h)) <= 1e-14 * K::w(0.0, h));
             CHECK(std::abs(dwdh - K::dw_dh(q * h, h)) <= 1e-13 * K::w(0.0, h) / h);
             if (q > 3.0) CHECK((w == 0.0 && dwdh == 0.0));
+        }
+    }
+}
+
+// The kernel's own exp (kernels/kernel_exp.hpp) against glibc's on the kernel's whole range
+// [-9, 0] and a little beyond (candidates past the support are evaluated, then masked).
+TEST_CASE("kernel: kernel_exp is within 2 ulp of std::exp on [-12, 0]") {
+    std::int64_t worst = 0;
+    const int n = 400000;
+    for (int i = 0; i <= n; ++i) {
+        const double x = -12.0 * i / n;
+        const std::int64_t d = std::bit_cast<std::int64_t>(rsph::kernel_exp(x)) - std::bit_cast<std::int64_t>(std::exp(x));
+        worst = std::max(worst, d < 0 ? -d : d);
+    }
+    CHECK(worst <= 2);
+    CHECK(rsph::kernel_exp(0.0) == 1.0);
+    CHECK(rsph::kernel_exp(-700.0) == doctest::Approx(std::exp(-700.0)).epsilon(1e-14));
+    // far beyond the support (extras of a much larger h): tiny and finite, so 0 x it stays 0
+    for (const double x : {-701.0, -1e4, -1e9, -4e15}) {
+        CAPTURE(x);
+        CHECK(rsph::kernel_exp(x) > 0.0);
+        CHECK(rsph::kernel_exp(x) < 1e-300);
+    }
+    CHECK(rsph::kernel_exp(-9.0) == doctest::Approx(std::exp(-9.0)).epsilon(1e-15));
+}
+
+// The array form that the density sums use: the scalar kernel's values, and exactly 0 (never NaN)
+// for candidates far beyond the support, as a much larger neighbour's extras can be (q >> 3).
+TEST_CASE("kernel: array form of w and dw/dh equals the scalar one, 0 beyond the support") {
+    using K = rsph::GaussianKernel<3>;
+    const double h = 0.7, inv_h = 1.0 / h, w0 = K::norm() / K::hpow(h);
+    const std::vector<double> r = {0.0, 0.3, 1.1, 2.0, 2.1 - 1e-12, 2.1, 2.1 + 1e-12, 5.0, 1e3, 1e7};
+    std::vector<double> w(r.size()), d(r.size());
+    K::w_and_dw_dh(r.data(), r.size(), inv_h, w0, w.data(), d.data());
+    for (std::size_t k = 0; k < r.size(); ++k) {
+        CAPTURE(r[k]);
+        double ws, ds;
+        K::w_and_dw_dh(r[k], inv_h, w0, ws, ds);
+        CHECK(w[k] == ws);
+        CHECK(d[k] == ds);
+        if (r[k] * inv_h > K::support_factor) {
+            CHECK(w[k] == 0.0);
+            CHECK(d[k] == 0.0);
         }
     }
 }
