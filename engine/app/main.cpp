@@ -47,8 +47,6 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
                 const fs::path& restart, std::uint64_t progress_every) {
     const auto params = rsph::io::load_params(case_file, sets, schema_for);
     if (!restart.empty()) {
-        if (params.string("case") != "free_jet")
-            throw ParamError(case_file.string() + ": --restart: only free_jet runs write checkpoints so far");
         if (!fs::is_regular_file(restart / "checkpoint.bin"))
             throw ParamError("--restart " + restart.string() + ": no checkpoint.bin there");
         out = restart;
@@ -59,11 +57,9 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
     opt.threads = threads;
     opt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
     opt.progress_every = progress_every;
+    if (!restart.empty()) opt.restart = restart;
     if (params.string("case") == "free_jet") {
-        rsph::FreeJetOptions jopt;
-        static_cast<rsph::RunOptions&>(jopt) = opt;
-        if (!restart.empty()) jopt.restart = restart;
-        const auto r = rsph::run_free_jet(params, jopt);
+        const auto r = rsph::run_free_jet(params, opt);
         if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
         std::printf("%s: %s, %llu steps to t = %g s in %.1f s (%.3g particle-updates/s), %zu particles at the end\n",
                     case_file.string().c_str(), params.string("scheme").c_str(),
@@ -182,7 +178,7 @@ int main(int argc, char** argv) {
     run->add_flag("--quiet", quiet, "no progress line");
     run->add_option("--progress-every", progress_every, "steps between progress lines when stderr is not a terminal")
         ->check(CLI::PositiveNumber);
-    run->add_option("--restart", restart, "continue the run in DIR from its checkpoint.bin (free_jet), writing into DIR");
+    run->add_option("--restart", restart, "continue the run in DIR from its checkpoint.bin (written every checkpoint.interval), writing into DIR");
     run->footer(keys_help());
 
     std::vector<std::string> schemes{"rsph", "gsph", "gsph2", "sph"};

@@ -18,6 +18,14 @@ struct ConservedTotals {
     nlohmann::json to_json() const {
         return {{"mass", mass}, {"momentum", momentum}, {"energy", energy}, {"kinetic_energy", kinetic}};
     }
+    static ConservedTotals from_json(const nlohmann::json& j) {
+        ConservedTotals t;
+        t.mass = j.at("mass").get<double>();
+        t.momentum = j.at("momentum").get<std::array<double, 3>>();
+        t.energy = j.at("energy").get<double>();
+        t.kinetic = j.at("kinetic_energy").get<double>();
+        return t;
+    }
 };
 
 template <int D>

@@ -27,7 +27,6 @@ const io::Schema& free_jet_schema() {
         k.push_back(io::key("box.y", KeyType::real, std::nullopt, "box width in y, m (centred on the nozzle)").greater_than(0.0));
         k.push_back(io::key("box.z", KeyType::real, std::nullopt, "box height above the nozzle, m").greater_than(0.0));
         k.push_back(io::key("t_end", KeyType::real, std::nullopt, "final time, s").greater_than(0.0));
-        k.push_back(io::key("checkpoint.interval", KeyType::real, "0", "time between checkpoints, s (0: none); rsph run --restart DIR continues").at_least(0.0));
         add_scheme_keys(s);
         return s;
     }();

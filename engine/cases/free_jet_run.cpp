@@ -86,17 +86,12 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     std::size_t max_particles = ctx.parts.size();
     std::ostringstream csv;
     csv << "time,jet_front,momentum_estimate,jet_mass,particles\n";
-    std::vector<io::XdmfEntry> restored_outputs;
+    nlohmann::json restored_outputs = nlohmann::json::array();
     if (opt.restart) {
         // The state right after the step that reached the checkpoint time: continuing from it
         // repeats the uninterrupted run exactly. Only t_end may differ from the original run.
         const auto meta = io::read_checkpoint(*opt.restart / "checkpoint.bin", ctx.parts);
-        auto now = params.to_json(free_jet_schema()), then = meta.at("parameters");
-        now.erase("t_end");
-        then.erase("t_end");
-        if (now != then)
-            throw io::ParamError(params.source + ": the case's keys differ from those of the run in " +
-                                 opt.restart->string() + " (only t_end may change on --restart)");
+        io::require_same_keys_but_t_end(params, free_jet_schema(), meta, *opt.restart);
         ctx.time = meta.at("time").get<double>();
         ctx.step = meta.at("step").get<std::uint64_t>();
         ctx.dt = meta.at("dt").get<double>();  // the density stage's h extrapolation reads it
@@ -110,9 +105,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         for (const auto& f : meta.at("front"))
             res.front.push_back({f.at(0).get<double>(), f.at(1).get<double>(), f.at(2).get<double>(),
                                  f.at(3).get<double>(), f.at(4).get<std::size_t>()});
-        for (const auto& e : meta.at("outputs"))
-            restored_outputs.push_back({e.at(0).get<std::string>(), e.at(1).get<double>(), e.at(2).get<std::size_t>(),
-                                        e.at(3).get<int>(), e.at(4).get<bool>()});
+        restored_outputs = meta.at("outputs");
     } else {
         balance_lattice_density(ctx, res.setup);
     }
@@ -160,8 +153,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         meta["csv"] = csv.str();
         meta["front"] = nlohmann::json::array();
         for (const auto& f : res.front) meta["front"].push_back({f.time, f.front, f.estimate, f.jet_mass, f.particles});
-        meta["outputs"] = nlohmann::json::array();
-        for (const auto& e : out->entries()) meta["outputs"].push_back({e.file_name, e.time, e.n, e.dimension, e.has_origin});
+        meta["outputs"] = out->entries_json();
         io::write_checkpoint(*opt.out / "checkpoint.bin", raw, meta);
     };
     RunControl ctl;

@@ -33,9 +33,7 @@ struct FreeJetResult {
     std::string failure;
 };
 
-struct FreeJetOptions : RunOptions {
-    std::optional<std::filesystem::path> restart;  // continue from this folder's checkpoint.bin
-};
+using FreeJetOptions = RunOptions;
 
 FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt);
 

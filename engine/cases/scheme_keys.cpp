@@ -24,6 +24,7 @@ void add_scheme_keys(io::Schema& s) {
     k.push_back(io::key("rsph.seed", KeyType::integer, "0", "seed of the uniform sequence (offset of the van der Corput index)").at_least(0.0));
     k.push_back(io::key("rsph.sample_range", KeyType::real, "0.6", "w: epsilon in [-w, w] (Sec. 3.2)").at_least(0.0).at_most(1.0));
     k.push_back(io::key("output.interval", KeyType::real, "0", "time between snapshots (0: initial and final only)").at_least(0.0));
+    k.push_back(io::key("checkpoint.interval", KeyType::real, "0", "time between checkpoints (0: none); rsph run --restart DIR continues").at_least(0.0));
 }
 
 SchemeConfig scheme_from_params(const io::Params& p) {

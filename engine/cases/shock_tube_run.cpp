@@ -8,6 +8,7 @@
 #include "cases/scheme_keys.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "driver/run_loop.hpp"
+#include "io/checkpoint.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/run_output.hpp"
 
@@ -45,24 +46,49 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     configure_step(ctx, params);
     ctx.parts = make_shock_tube(res.setup, Context::kernel::support_factor, ctx.box);
 
+    res.start = conserved_totals(ctx.parts);
+    nlohmann::json restored_outputs = nlohmann::json::array();
+    if (opt.restart) {
+        // As for the free jet: the state right after the step that reached the checkpoint time,
+        // so the continued run repeats the uninterrupted one bit for bit; only t_end may differ.
+        const auto meta = io::read_checkpoint(*opt.restart / "checkpoint.bin", ctx.parts);
+        io::require_same_keys_but_t_end(params, shock_tube_schema(), meta, *opt.restart);
+        ctx.time = meta.at("time").get<double>();
+        ctx.step = meta.at("step").get<std::uint64_t>();
+        ctx.dt = meta.at("dt").get<double>();  // the density stage's h extrapolation reads it
+        res.start = ConservedTotals::from_json(meta.at("start"));  // of the run's t = 0
+        restored_outputs = meta.at("outputs");
+    }
     std::optional<io::RunOutput> out;
     if (opt.out) {
         std::filesystem::create_directories(*opt.out);
         out.emplace(*opt.out);
+        out->restore(restored_outputs);
     }
     const std::string scheme_name(to_string(ctx.scheme.kind));
     auto on_output = [&](Context& c) {
         if (out) out->write_snapshot(io::to_snapshot(c.parts, c.time, c.box, scheme_name));
     };
+    auto on_checkpoint = [&](Context& c, Particles<1>& raw) {
+        if (!out) return;
+        nlohmann::json meta;
+        meta["time"] = c.time;
+        meta["step"] = c.step;
+        meta["dt"] = c.dt;
+        meta["parameters"] = params.to_json(shock_tube_schema());
+        meta["start"] = res.start.to_json();
+        meta["outputs"] = out->entries_json();
+        io::write_checkpoint(*opt.out / "checkpoint.bin", raw, meta);
+    };
     RunControl ctl;
     ctl.t_end = params.real("t_end");
     ctl.output_interval = params.real("output.interval");
+    ctl.checkpoint_interval = params.real("checkpoint.interval");
     Progress progress(opt.progress, opt.progress_every);
 
-    res.start = conserved_totals(ctx.parts);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-        run_loop(ctx, ctl, on_output, progress);
+        run_loop(ctx, ctl, on_output, progress, on_checkpoint);
     } catch (const RunFailure& f) {
         res.failure = f.what();
     }

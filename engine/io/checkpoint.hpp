@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/particles.hpp"
+#include "io/params.hpp"
 
 namespace rsph::io {
 
@@ -70,6 +71,18 @@ nlohmann::json read_checkpoint(const std::filesystem::path& file, Particles<D>& 
     });
     if (!is) throw std::runtime_error(file.string() + ": truncated checkpoint");
     return meta;
+}
+
+// A run continued with --restart must have the keys of the run that wrote the checkpoint in
+// `dir` (its meta["parameters"]); only t_end may differ.
+inline void require_same_keys_but_t_end(const Params& params, const Schema& schema, const nlohmann::json& meta,
+                                        const std::filesystem::path& dir) {
+    auto now = params.to_json(schema), then = meta.at("parameters");
+    now.erase("t_end");
+    then.erase("t_end");
+    if (now != then)
+        throw ParamError(params.source + ": the case's keys differ from those of the run in " + dir.string() +
+                         " (only t_end may change on --restart)");
 }
 
 }  // namespace rsph::io

@@ -13,6 +13,7 @@ struct RunOptions {
     Progress::Mode progress = Progress::Mode::off;
     std::uint64_t progress_every = 100;  // steps between plain progress lines when not on a terminal
     int threads = 0;                     // only recorded; the caller sets the TBB limit
+    std::optional<std::filesystem::path> restart;  // continue from this folder's checkpoint.bin
 };
 
 }  // namespace rsph

@@ -23,7 +23,18 @@ public:
     // Writes snapshot_NNNN.h5 and rewrites snapshots.xmf; returns the snapshot's file name.
     std::string write_snapshot(const SnapshotData& s);
     const std::vector<XdmfEntry>& entries() const { return entries_; }
-    void restore(std::vector<XdmfEntry> e) { entries_ = std::move(e); }
+    // The snapshot series as a checkpoint keeps it, and back (a continued run appends to it).
+    nlohmann::json entries_json() const {
+        nlohmann::json a = nlohmann::json::array();
+        for (const auto& e : entries_) a.push_back({e.file_name, e.time, e.n, e.dimension, e.has_origin});
+        return a;
+    }
+    void restore(const nlohmann::json& a) {
+        entries_.clear();
+        for (const auto& e : a)
+            entries_.push_back({e.at(0).get<std::string>(), e.at(1).get<double>(), e.at(2).get<std::size_t>(),
+                                e.at(3).get<int>(), e.at(4).get<bool>()});
+    }
 
 private:
     std::filesystem::path dir_;

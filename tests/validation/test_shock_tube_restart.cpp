@@ -1,0 +1,54 @@
+// A shock tube continued from its checkpoint (rsph run --restart) is bitwise the run that never
+// stopped: particles, snapshot series, L1 errors and the conserved totals of t = 0; a changed key
+// other than t_end is refused.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+#include "io/params.hpp"
+#include "run_case.hpp"
+
+TEST_CASE("shock tube: a run continued from its checkpoint is bitwise the uninterrupted run") {
+    namespace fs = std::filesystem;
+    using rsph::test::case_params;
+    const fs::path dir = fs::temp_directory_path() / ("rsph_tube_restart_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    for (const char* scheme : {"scheme=rsph", "scheme=sph"}) {
+        CAPTURE(scheme);
+        const std::vector<std::string> common{scheme, "checkpoint.interval=0.05", "output.interval=0.025"};
+        auto with = [&](const char* t_end) {
+            auto s = common;
+            s.push_back(t_end);
+            return case_params("shock_tube_test1.yaml", s);
+        };
+        rsph::ShockTubeOptions first;
+        first.out = dir / "continued";
+        REQUIRE(rsph::run_shock_tube(with("t_end=0.1"), first).failure.empty());  // stops at a checkpoint
+        REQUIRE(fs::exists(dir / "continued" / "checkpoint.bin"));
+        rsph::ShockTubeOptions cont = first;
+        cont.restart = dir / "continued";
+        const auto a = rsph::run_shock_tube(with("t_end=0.2"), cont);
+        rsph::ShockTubeOptions straight;
+        straight.out = dir / "straight";
+        const auto b = rsph::run_shock_tube(with("t_end=0.2"), straight);
+        REQUIRE(a.failure.empty());
+        REQUIRE(b.failure.empty());
+        CHECK(a.steps == b.steps);
+        CHECK(a.final_state.x == b.final_state.x);
+        CHECK(a.final_state.v == b.final_state.v);
+        CHECK(a.final_state.e == b.final_state.e);
+        CHECK(a.final_state.rho == b.final_state.rho);
+        CHECK(a.final_state.h == b.final_state.h);
+        CHECK(a.l1.rho == b.l1.rho);
+        CHECK(a.start.energy == b.start.energy);
+        CHECK(a.end.energy == b.end.energy);
+        CHECK(fs::exists(dir / "continued" / "snapshot_0008.h5"));  // the series goes on: 0, 0.025, ..., 0.2
+        CHECK_THROWS_AS(rsph::run_shock_tube(case_params("shock_tube_test1.yaml", {scheme, "checkpoint.interval=0.05",
+                                                                                   "output.interval=0.025", "t_end=0.3", "cfl=0.2"}),
+                                             cont),
+                        rsph::io::ParamError);
+        fs::remove_all(dir);
+    }
+}
