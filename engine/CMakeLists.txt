@@ -20,8 +20,10 @@ target_link_libraries(rsph_engine
   PRIVATE yaml-cpp rsph_warnings)
 target_compile_definitions(rsph_engine PUBLIC EIGEN_NO_DEBUG)
 # No fused multiply-add contraction: the pair symmetry tests are bitwise, and results must not
-# change with -march.
-target_compile_options(rsph_engine PUBLIC -ffp-contract=off)
+# change with -march. No errno from sqrt and no FP traps: neither changes a value, and without
+# them the compiler keeps a branch around every sqrt and every select of a computed value, which
+# stops the pair loops from vectorising (stages/pair_batch.hpp).
+target_compile_options(rsph_engine PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math)
 
 add_executable(rsph app/main.cpp app/bench_command.cpp)
 target_link_libraries(rsph PRIVATE rsph_engine CLI11::CLI11 rsph_warnings)

@@ -22,18 +22,10 @@ struct GaussianKernel {
 
     static double support(double h) { return support_factor * h; }
 
-    // 1 / integral of exp(-q^2) over the ball |q| <= 3 in D dimensions.
-    static double norm() {
-        static const double n = [] {
-            constexpr double pi = std::numbers::pi;
-            constexpr double R = support_factor;
-            const double tail = std::exp(-R * R);
-            if constexpr (D == 1) return 1.0 / (std::sqrt(pi) * std::erf(R));
-            else if constexpr (D == 2) return 1.0 / (pi * (1.0 - tail));
-            else return 1.0 / (std::pow(pi, 1.5) * std::erf(R) - 2.0 * pi * R * tail);
-        }();
-        return n;
-    }
+    // 1 / integral of exp(-q^2) over the ball |q| <= 3 in D dimensions. A static member, set
+    // before main, rather than a function-local static: reading it needs no initialisation guard,
+    // a branch that would keep the loops over pairs from vectorising.
+    static double norm() { return norm_value; }
 
     static double hpow(double h) {
         if constexpr (D == 1) return h;
@@ -49,10 +41,10 @@ struct GaussianKernel {
     }
 
     // eq. (20): grad w = dw_dr * (x - x') / r
+    // Both forms select instead of branching (the same value), so loops over pairs vectorise.
     static double dw_dr(double r, double h) {
         const double q = r / h;
-        if (q > support_factor) return 0.0;
-        return -2.0 * q / h * norm() / hpow(h) * kernel_exp(-q * q);
+        return (q > support_factor ? 0.0 : -2.0 * q / h * norm() / hpow(h)) * kernel_exp(-q * q);
     }
 
     // dw_dr with the per-particle factors precomputed: inv_h = 1/h, factor = grad_factor(h).
@@ -60,8 +52,7 @@ struct GaussianKernel {
     static double grad_factor(double h) { return -2.0 * norm() / (hpow(h) * h * h); }
     static double dw_dr(double r, double inv_h, double factor) {
         const double q = r * inv_h;
-        if (q > support_factor) return 0.0;
-        return factor * r * kernel_exp(-q * q);
+        return (q > support_factor ? 0.0 : factor * r) * kernel_exp(-q * q);
     }
 
     // w and d w / d h at fixed r together (one exp), for the Newton iteration on h.
@@ -105,6 +96,17 @@ struct GaussianKernel {
         if (q > support_factor) return 0.0;
         return norm() / hpow(h) * kernel_exp(-q * q) * (2.0 * q * q - D) / h;
     }
+
+private:
+    static double compute_norm() {
+        constexpr double pi = std::numbers::pi;
+        constexpr double R = support_factor;
+        const double tail = std::exp(-R * R);
+        if constexpr (D == 1) return 1.0 / (std::sqrt(pi) * std::erf(R));
+        else if constexpr (D == 2) return 1.0 / (pi * (1.0 - tail));
+        else return 1.0 / (std::pow(pi, 1.5) * std::erf(R) - 2.0 * pi * R * tail);
+    }
+    static inline const double norm_value = compute_norm();
 };
 
 }  // namespace rsph

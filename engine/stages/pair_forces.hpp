@@ -14,6 +14,7 @@
 //   time-centred velocity: eq. (25), x*_a = v_a + dt/2 a_a (or v_a + dt a_a, or v_a)
 //   energy rate: eq. (11) (SPH) / eq. (24) (GSPH, RSPH)
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -28,6 +29,7 @@
 #include "schemes/scheme_config.hpp"
 #include "schemes/sph.hpp"
 #include "stages/gradients.hpp"
+#include "stages/pair_batch.hpp"
 
 namespace rsph {
 
@@ -143,10 +145,13 @@ struct PairValue {
 
 template <int D>
 struct PairEntry {
+    static constexpr std::uint32_t from_inbox = ~std::uint32_t{0};
     std::uint32_t j;
     double sign;  // +1: this particle is the right one of the pair
     Vec<D> axis;
     PairValue value;
+    std::uint32_t row;  // its row in the batch, or from_inbox
+    bool deliver;       // leave the value in j's inbox (j a higher particle of the same block)
 };
 
 template <int D>
@@ -154,6 +159,7 @@ struct PairBlockScratch {
     std::vector<std::uint32_t> read, fill;  // per block particle: next slot to read / to fill
     std::vector<PairValue> inbox;
     std::vector<PairEntry<D>> entries;
+    PairBatch batch;
 };
 
 }  // namespace detail
@@ -187,7 +193,7 @@ public:
         auto& parts = parts_;
         const auto& nb = nb_;
         const auto& cfg = cfg_;
-        const double dt = dt_, eps = eps_;
+        const double dt = dt_;
         const bool sph = cfg.kind == SchemeKind::sph;
         auto is_fluid = [&](std::size_t i) { return parts.kind[i] == ParticleKind::fluid; };
         // Inbox slots of j: at most one per entry of its list in [b0, j) (each pair is in both lists).
@@ -204,6 +210,7 @@ public:
         }
         w.inbox.resize(slots);
 
+        PairBatch& batch = w.batch;
         for (std::size_t i = b0; i < b1; ++i) {
             if (!is_fluid(i)) {
                 parts.a[i].setZero();
@@ -212,25 +219,34 @@ public:
                 continue;
             }
             const auto ii = static_cast<std::uint32_t>(i);
+            // The partners in list order: the values the lower partners in the block left in the
+            // inbox, the rest gathered into the batch and evaluated together.
             w.entries.clear();
-            Vec<D> acc = body_;  // gravity: works on the kinetic energy only
+            batch.reserve(nb.list[i].size());
+            batch.rows = 0;
             for_each_partner<D, Kernel>(parts, box_, nb.list[i], i, [&](std::uint32_t j, const Vec<D>& dx, double r) {
                 const bool right = parts.id[i] > parts.id[j];
                 const Vec<D> dxc = right ? dx : Vec<D>(-dx);  // x_right - x_left, as the pair function sees it
-                detail::PairEntry<D> e{j, right ? 1.0 : -1.0, dxc / r, {}};
+                detail::PairEntry<D> e{j, right ? 1.0 : -1.0, dxc / r, {}, detail::PairEntry<D>::from_inbox, false};
                 const bool in_block_partner = j >= b0 && j < b1 && is_fluid(j);
                 if (in_block_partner && j < i) {
                     e.value = w.inbox[w.read[i - b0]++];  // computed by j, the lower one
                 } else {
-                    const PairInteraction<D> pi =
-                        right ? pair_interaction<D, Kernel>(parts, cfg, dt, eps, j, ii, dxc, r, waves_, terms_, grad_)
-                              : pair_interaction<D, Kernel>(parts, cfg, dt, eps, ii, j, dxc, r, waves_, terms_, grad_);
-                    e.value = {pi.coef, pi.ustar, pi.viscosity, pi.dw};
-                    if (in_block_partner) w.inbox[w.fill[j - b0]++] = e.value;
+                    e.row = static_cast<std::uint32_t>(batch.rows++);
+                    e.deliver = in_block_partner;
+                    gather_row(batch, e.row, right ? j : ii, right ? ii : j, e.axis, dxc, r);
                 }
-                acc -= (parts.m[j] * e.value.coef * e.sign) * e.axis;
                 w.entries.push_back(e);
             });
+            evaluate_pair_batch<Kernel>(batch, cfg, dt, eps_);
+            Vec<D> acc = body_;  // gravity: works on the kinetic energy only
+            for (auto& e : w.entries) {
+                if (e.row != detail::PairEntry<D>::from_inbox) {
+                    e.value = {batch.coef[e.row], batch.ustar[e.row], batch.viscosity[e.row], batch.dw[e.row]};
+                    if (e.deliver) w.inbox[w.fill[e.j - b0]++] = e.value;
+                }
+                acc -= (parts.m[e.j] * e.value.coef * e.sign) * e.axis;
+            }
             const Vec<D> vstar = parts.v[i] + (f_ * dt) * acc;
             double de = 0.0;
             for (const auto& e : w.entries) {
@@ -247,6 +263,43 @@ public:
             parts.a[i] = acc;
             parts.vhalf[i] = vstar;
             parts.dedt[i] = de;
+        }
+    }
+
+    // Row k of the batch: the inputs of pair (b = left, a = right) as pair_interaction() reads them.
+    void gather_row(PairBatch& B, std::size_t k, std::uint32_t b, std::uint32_t a, const Vec<D>& axis,
+                    const Vec<D>& dx, double r) const {
+        const auto& parts = parts_;
+        B.r[k] = r;
+        const std::array<std::uint32_t, 2> side{b, a};
+        if (cfg_.kind == SchemeKind::sph) {
+            B.vx[k] = (parts.v[a] - parts.v[b]).dot(dx);
+            for (int s = 0; s < 2; ++s) {
+                const std::uint32_t q = side[s];
+                B.rho[s][k] = parts.rho[q];
+                B.p[s][k] = parts.p[q];
+                B.c[s][k] = parts.c[q];
+                B.h[s][k] = parts.h[q];
+            }
+            return;
+        }
+        for (int s = 0; s < 2; ++s) {
+            const std::uint32_t q = side[s];
+            B.rho[s][k] = parts.rho[q];
+            B.u[s][k] = parts.v[q].dot(axis);
+            B.p[s][k] = parts.p[q];
+            B.inv_h[s][k] = terms_[q].inv_h;
+            B.k[s][k] = terms_[q].k;
+            if (waves_) {
+                B.sqrt_rho[s][k] = waves_[q].sqrt_rho;
+                B.c2[s][k] = waves_[q].c2;
+                B.c[s][k] = waves_[q].c;
+            } else {
+                const AxisSlopes sl = axis_slopes(*grad_, q, axis);
+                B.slope_rho[s][k] = sl.rho;
+                B.slope_u[s][k] = sl.u;
+                B.slope_p[s][k] = sl.p;
+            }
         }
     }
 
