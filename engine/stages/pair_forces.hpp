@@ -249,16 +249,21 @@ public:
             }
             const Vec<D> vstar = parts.v[i] + (f_ * dt) * acc;
             double de = 0.0;
-            for (const auto& e : w.entries) {
-                const std::uint32_t j = e.j;
-                if (sph) {
-                    const SphSide si{parts.rho[i], parts.p[i], parts.c[i], parts.h[i]};
-                    const SphSide sj{parts.rho[j], parts.p[j], parts.c[j], parts.h[j]};
-                    de += parts.m[j] * e.sign * (parts.v[i] - parts.v[j]).dot(e.axis) *
-                          sph_energy_factor(si, sj, e.value.viscosity, e.value.dw, cfg.sph.energy_form);
-                } else {
-                    de -= parts.m[j] * e.value.coef * e.sign * (e.value.ustar - vstar.dot(e.axis));
+            if (sph) {
+                // sph_energy_factor() without its divisions: the symmetric form is half the pair
+                // coefficient (the same sum, its two pressure terms swapped, so bitwise equal);
+                // the own-pressure form needs only p_i / rho_i^2, the same for every pair.
+                const bool symmetric = cfg.sph.energy_form == SphEnergyForm::symmetric;
+                const double own = parts.p[i] / (parts.rho[i] * parts.rho[i]);
+                for (const auto& e : w.entries) {
+                    const std::uint32_t j = e.j;
+                    const double factor =
+                        symmetric ? 0.5 * e.value.coef : (own + 0.5 * e.value.viscosity) * e.value.dw;
+                    de += parts.m[j] * e.sign * (parts.v[i] - parts.v[j]).dot(e.axis) * factor;
                 }
+            } else {
+                for (const auto& e : w.entries)
+                    de -= parts.m[e.j] * e.value.coef * e.sign * (e.value.ustar - vstar.dot(e.axis));
             }
             parts.a[i] = acc;
             parts.vhalf[i] = vstar;
