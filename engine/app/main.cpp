@@ -165,8 +165,8 @@ int main(int argc, char** argv) {
     // Arrays of 1 MiB and more straight from mmap, returned to the system when freed. glibc's
     // default threshold rises after each such free, up to 32 MiB, after which per-particle arrays
     // come from the heap and a re-sort or rebuild can leave freed ones resident beside the new
-    // ones: the peak memory then depends on the history of the heap (measured: 945 vs 1055 B per
-    // particle for the same GSPH order 2 run).
+    // ones: the peak memory then depends on the history of the heap (GSPH order 2 at 10^6:
+    // 1047-1055 B per particle without this, 919-921 with; bench/RESULTS.md).
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
     CLI::App app{"rsph: SPH, Godunov SPH and random-choice SPH (Cao, Patra & Pitman) for compressible gas dynamics"};
     app.require_subcommand(1);
