@@ -24,7 +24,8 @@ struct GaussianKernel {
 
     // 1 / integral of exp(-q^2) over the ball |q| <= 3 in D dimensions. A static member, set
     // before main, rather than a function-local static: reading it needs no initialisation guard,
-    // a branch that would keep the loops over pairs from vectorising.
+    // a branch that would keep the loops over pairs from vectorising. (So no other static
+    // initialiser may evaluate the kernel: their order across translation units is unspecified.)
     static double norm() { return norm_value; }
 
     static double hpow(double h) {
