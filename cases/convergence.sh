@@ -1,8 +1,6 @@
 #!/usr/bin/env bash
 # The convergence study of Fig. 6 on Test 1: particle mass halved from 0.006 over LEVELS levels for
 # every scheme; prints and writes the L1(rho) table with observed orders and the log-log plot.
-# h_factor 1.1 here: the default 0.9 carries the Gaussian lattice bias 2 exp(-pi^2 0.81) = 6.8e-4 in the
-# summation density, an error that does not shrink with m and flattens the curve (README).
 # h_factor is 1.1 here: the default 0.9 carries the Gaussian lattice bias 2 exp(-pi^2 0.81) = 6.8e-4 in
 # the summation density, an error that does not shrink with m and flattens the curve (README).
 # Usage: cases/convergence.sh [LEVELS] [OUT_DIR]

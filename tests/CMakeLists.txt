@@ -18,6 +18,10 @@ add_test(NAME validation COMMAND rsph_validation_tests)
 add_test(NAME client_run COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --quiet
          --out ${CMAKE_CURRENT_BINARY_DIR}/client_run --set output.interval=0.05)
 set_tests_properties(client_run PROPERTIES FIXTURES_SETUP client_run)
+# The L1 split by waves (cases/error_regions.py) adds up to the engine's L1 with an exact solution of its own.
+add_test(NAME error_regions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/error_regions.py --check
+         ${CMAKE_CURRENT_BINARY_DIR}/client_run)
+set_tests_properties(error_regions PROPERTIES FIXTURES_REQUIRED client_run)
 foreach(client yt paraview)
   add_test(NAME client_${client} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/clients/check_${client}.py
            ${CMAKE_CURRENT_BINARY_DIR}/client_run)
