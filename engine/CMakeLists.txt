@@ -30,6 +30,7 @@ target_compile_options(rsph_engine PUBLIC -ffp-contract=off -fno-math-errno -fno
 option(RSPH_NATIVE "Tune the build for this machine (-march=native)" OFF)
 if(RSPH_NATIVE)
   target_compile_options(rsph_engine PUBLIC -march=native)
+  target_compile_definitions(rsph_engine PUBLIC RSPH_NATIVE_BUILD)
 endif()
 
 add_executable(rsph app/main.cpp app/bench_command.cpp)

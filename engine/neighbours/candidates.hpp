@@ -41,6 +41,7 @@
 #include "core/box.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "core/vector_clones.hpp"
 #include "neighbours/kdtree.hpp"
 
 namespace rsph {
@@ -76,6 +77,36 @@ template <int D>
 void query_one(const KdTree<D>& tree, const Vec<D>& x, double radius, std::vector<std::uint32_t>& out) {
     tree.radius_query(x, radius, out);
     std::sort(out.begin(), out.end());
+}
+
+// Members [i0, i1) of a compact group keep the group's candidates `near` (offsets `off` from
+// `centre`, one array per axis: off[k][q]) that lie within their own radius.
+template <int D>
+[[RSPH_VECTOR_CLONES]] void keep_within_radius(const Particles<D>& parts, const Box<D>& box, const Vec<D>& centre,
+                                               std::size_t i0, std::size_t i1, const std::vector<std::uint32_t>& near,
+                                               const std::vector<double>* off,
+                                               std::vector<std::uint8_t>& keep, NeighbourCandidates& cand) {
+    const std::size_t m = near.size();
+    keep.resize(m);
+    for (std::size_t i = i0; i < i1; ++i) {
+        const Vec<D> xi = box.displacement(parts.x[i], centre);
+        const double r2 = cand.radius[i] * cand.radius[i];
+        for (std::size_t q = 0; q < m; ++q) {
+            double d2 = 0.0;
+            for (int k = 0; k < D; ++k) {
+                const double dk = off[k][q] - xi[k];
+                d2 += dk * dk;
+            }
+            keep[q] = d2 < r2;
+        }
+        std::size_t count = 0;
+        for (std::size_t q = 0; q < m; ++q) count += keep[q];
+        auto& l = cand.list[i];
+        l.clear();
+        l.reserve(count);  // exactly, where it grows: lists are most of the memory
+        for (std::size_t q = 0; q < m; ++q)
+            if (keep[q]) l.push_back(near[q]);
+    }
 }
 
 template <int D, class Kernel>
@@ -134,26 +165,7 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
                 const Vec<D> d = box.displacement(parts.x[near[q]], centre);
                 for (int k = 0; k < D; ++k) off[k][q] = d[k];
             }
-            keep.resize(m);
-            for (std::size_t i = i0; i < i1; ++i) {
-                const Vec<D> xi = box.displacement(parts.x[i], centre);
-                const double r2 = cand.radius[i] * cand.radius[i];
-                for (std::size_t q = 0; q < m; ++q) {
-                    double d2 = 0.0;
-                    for (int k = 0; k < D; ++k) {
-                        const double dk = off[k][q] - xi[k];
-                        d2 += dk * dk;
-                    }
-                    keep[q] = d2 < r2;
-                }
-                std::size_t count = 0;
-                for (std::size_t q = 0; q < m; ++q) count += keep[q];
-                auto& l = cand.list[i];
-                l.clear();
-                l.reserve(count);  // exactly, where it grows: lists are most of the memory
-                for (std::size_t q = 0; q < m; ++q)
-                    if (keep[q]) l.push_back(near[q]);
-            }
+            keep_within_radius(parts, box, centre, i0, i1, near, off.data(), keep, cand);
         }
     });
     cand.min_skin = parallel_min(n, [&](std::size_t i) { return cand.radius[i] - Kernel::support(parts.h[i]); });

@@ -22,6 +22,7 @@
 #include "core/box.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "core/vector_clones.hpp"
 #include "neighbours/candidates.hpp"
 
 namespace rsph {
@@ -63,7 +64,7 @@ struct NoVisit {
 // every b in [begin, end), appends the extras (a, b) it finds (a's list lacks its partner b) and
 // returns the number of partner entries visited.
 template <int D, class Kernel, class Visit>
-std::size_t interactions_range(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& cand,
+[[RSPH_VECTOR_CLONES]] std::size_t interactions_range(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& cand,
                                std::size_t begin, std::size_t end, Visit& visit,
                                std::vector<std::pair<std::uint32_t, std::uint32_t>>& extras) {
     std::size_t count = 0;

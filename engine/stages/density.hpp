@@ -22,6 +22,7 @@
 #include "core/eos.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "core/vector_clones.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
 
@@ -113,7 +114,7 @@ private:
     // Solve particle a from h[a] (the extrapolated h); false (with need_[a] set) if its list does not cover an
     // iterate's support. The iteration only reads the list, so a re-run after a re-query repeats
     // the same iterates.
-    bool solve(std::size_t a, Scratch& s) {
+    [[RSPH_VECTOR_CLONES]] bool solve(std::size_t a, Scratch& s) {
         if (parts_.kind[a] != ParticleKind::fluid) {  // prescribed state; its list must still cover h
             if (Kernel::support(parts_.h[a]) > cand_.guaranteed(a)) {
                 need_[a] = Kernel::support(parts_.h[a]);

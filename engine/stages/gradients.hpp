@@ -10,6 +10,7 @@
 #include "core/box.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "core/vector_clones.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/neighbour_lists.hpp"
 
@@ -32,6 +33,46 @@ struct GradientScratch {
     std::vector<double> r, factor;
 };
 
+// The gradients of particles [begin, end).
+template <int D, class Kernel>
+[[RSPH_VECTOR_CLONES]] void primitive_gradients_range(const Particles<D>& parts, const Box<D>& box,
+                                                      const NeighbourCandidates& nb, std::size_t begin, std::size_t end,
+                                                      GradientScratch<D>& s, PrimitiveGradients<D>& grad) {
+    for (std::size_t i = begin; i < end; ++i) {
+        Vec<D> gr = Vec<D>::Zero(), gp = Vec<D>::Zero();
+        Mat<D> gv = Mat<D>::Zero();
+        if (parts.kind[i] == ParticleKind::fluid) {
+            // The partners first, then their kernel factors in one loop that vectorises (the
+            // exp and two divisions per pair), then the sums in list order.
+            s.j.clear();
+            s.dx.clear();
+            s.r.clear();
+            for_each_partner<D, Kernel>(parts, box, nb.list[i], i, [&](std::uint32_t j, const Vec<D>& dx, double r) {
+                s.j.push_back(j);
+                s.dx.push_back(dx);
+                s.r.push_back(r);
+            });
+            const std::size_t n = s.j.size();
+            s.factor.resize(n);
+            const double hi = parts.h[i];
+            const double* r = s.r.data();
+            double* f = s.factor.data();
+            for (std::size_t k = 0; k < n; ++k) f[k] = Kernel::dw_dr(r[k], hi) / r[k];
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::uint32_t j = s.j[k];
+                const Vec<D> gw = f[k] * s.dx[k];
+                const double vol = parts.m[j] / parts.rho[j];
+                gr += vol * (parts.rho[j] - parts.rho[i]) * gw;
+                gp += vol * (parts.p[j] - parts.p[i]) * gw;
+                gv += vol * (parts.v[j] - parts.v[i]) * gw.transpose();
+            }
+        }
+        grad.rho[i] = gr;
+        grad.p[i] = gp;
+        grad.v[i] = gv;
+    }
+}
+
 template <int D, class Kernel>
 void primitive_gradients(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb,
                          PrimitiveGradients<D>& grad) {
@@ -40,40 +81,7 @@ void primitive_gradients(const Particles<D>& parts, const Box<D>& box, const Nei
     grad.v.resize(parts.size());
     tbb::enumerable_thread_specific<GradientScratch<D>> scratch;
     parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
-        GradientScratch<D>& s = scratch.local();
-        for (std::size_t i = begin; i < end; ++i) {
-            Vec<D> gr = Vec<D>::Zero(), gp = Vec<D>::Zero();
-            Mat<D> gv = Mat<D>::Zero();
-            if (parts.kind[i] == ParticleKind::fluid) {
-                // The partners first, then their kernel factors in one loop that vectorises (the
-                // exp and two divisions per pair), then the sums in list order.
-                s.j.clear();
-                s.dx.clear();
-                s.r.clear();
-                for_each_partner<D, Kernel>(parts, box, nb.list[i], i, [&](std::uint32_t j, const Vec<D>& dx, double r) {
-                    s.j.push_back(j);
-                    s.dx.push_back(dx);
-                    s.r.push_back(r);
-                });
-                const std::size_t n = s.j.size();
-                s.factor.resize(n);
-                const double hi = parts.h[i];
-                const double* r = s.r.data();
-                double* f = s.factor.data();
-                for (std::size_t k = 0; k < n; ++k) f[k] = Kernel::dw_dr(r[k], hi) / r[k];
-                for (std::size_t k = 0; k < n; ++k) {
-                    const std::uint32_t j = s.j[k];
-                    const Vec<D> gw = f[k] * s.dx[k];
-                    const double vol = parts.m[j] / parts.rho[j];
-                    gr += vol * (parts.rho[j] - parts.rho[i]) * gw;
-                    gp += vol * (parts.p[j] - parts.p[i]) * gw;
-                    gv += vol * (parts.v[j] - parts.v[i]) * gw.transpose();
-                }
-            }
-            grad.rho[i] = gr;
-            grad.p[i] = gp;
-            grad.v[i] = gv;
-        }
+        primitive_gradients_range<D, Kernel>(parts, box, nb, begin, end, scratch.local(), grad);
     });
 }
 

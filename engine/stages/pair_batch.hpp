@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/particles.hpp"
+#include "core/vector_clones.hpp"
 #include "riemann/primitive.hpp"
 #include "riemann/solver.hpp"
 #include "schemes/gsph.hpp"
@@ -74,7 +75,7 @@ inline void for_each_row(std::size_t n, Row&& row) {
 // prm by value: a load through a reference under the viscosity's branch might trap, so the
 // compiler would not turn that branch into a select.
 template <class Kernel>
-[[gnu::noinline, gnu::flatten]] void evaluate_sph_rows(PairBatch& B, const SphParams prm) {
+[[gnu::noinline, gnu::flatten, RSPH_VECTOR_CLONES]] void evaluate_sph_rows(PairBatch& B, const SphParams prm) {
     const double* r = B.r.data();
     const double* vx = B.vx.data();
     const double *rho0 = B.rho[0].data(), *rho1 = B.rho[1].data(), *p0 = B.p[0].data(), *p1 = B.p[1].data();
@@ -95,7 +96,7 @@ template <class Kernel>
 // GSPH/RSPH: `state(L, R, k)` gives row k's (p*, u*) from its axis states; eq. (23)'s kernel term
 // grad W(h_a)/rho_a^2 + grad W(h_b)/rho_b^2 multiplies p*.
 template <class Kernel, class State>
-[[gnu::noinline, gnu::flatten]] void evaluate_riemann_rows(PairBatch& B, State&& state) {
+[[gnu::noinline, gnu::flatten, RSPH_VECTOR_CLONES]] void evaluate_riemann_rows(PairBatch& B, State&& state) {
     const double* r = B.r.data();
     const double *rho0 = B.rho[0].data(), *rho1 = B.rho[1].data(), *u0 = B.u[0].data(), *u1 = B.u[1].data();
     const double *p0 = B.p[0].data(), *p1 = B.p[1].data();

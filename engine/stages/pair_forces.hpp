@@ -21,6 +21,7 @@
 #include "core/box.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "core/vector_clones.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/neighbour_lists.hpp"
 #include "riemann/primitive.hpp"
@@ -191,7 +192,7 @@ public:
                                                               : 0.0;
     }
 
-    void run_block(std::size_t b0, std::size_t b1, Scratch& w) const {
+    [[RSPH_VECTOR_CLONES]] void run_block(std::size_t b0, std::size_t b1, Scratch& w) const {
         auto& parts = parts_;
         const auto& nb = nb_;
         const auto& cfg = cfg_;
