@@ -24,9 +24,9 @@ target_compile_definitions(rsph_engine PUBLIC EIGEN_NO_DEBUG)
 # them the compiler keeps a branch around every sqrt and every select of a computed value, which
 # stops the pair loops from vectorising (stages/pair_batch.hpp).
 target_compile_options(rsph_engine PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math)
-# The default build runs on any x86-64 (SSE2: two pairs per vector instruction); RSPH_NATIVE tunes
-# for the build machine (AVX where it has it). Results stay bitwise the same: no contraction, and
-# every vectorised operation is correctly rounded.
+# The default build runs on any x86-64; its hot loops carry AVX2 clones picked at load time
+# (core/vector_clones.hpp). RSPH_NATIVE compiles everything for the build machine instead.
+# Results stay bitwise the same: no contraction, and every vectorised operation is correctly rounded.
 option(RSPH_NATIVE "Tune the build for this machine (-march=native)" OFF)
 if(RSPH_NATIVE)
   target_compile_options(rsph_engine PUBLIC -march=native)

@@ -2,10 +2,11 @@
 // The pairs one particle evaluates in the pair-force stage, gathered into columns (one array per
 // input, one row per pair, in canonical order: left = b = lower ID, right = a) and evaluated in
 // one loop with no indirection and no branch, which the compiler vectorises (two pairs per SSE2
-// instruction). The loop calls the same pair functions as pair_interaction() (schemes/, riemann/,
-// kernels/), so each pair's numbers are bitwise the same either way (tested); what changes is
-// that the divisions, square roots and exponentials of independent pairs overlap in the pipeline
-// instead of waiting on each other: one HLLC solve is a chain of four divisions and a root.
+// instruction, four in the AVX2 clone: core/vector_clones.hpp). The loop calls the same pair
+// functions as pair_interaction() (schemes/, riemann/, kernels/), so each pair's numbers are
+// bitwise the same either way (tested); what changes is that the divisions, square roots and
+// exponentials of independent pairs overlap in the pipeline instead of waiting on each other: one
+// HLLC solve is a chain of four divisions and a root.
 //
 // Vectorised: SPH, and GSPH/RSPH with the HLLC solver (orders 1 and 2). The Roe and exact
 // solvers take the same path, with the solver chosen per row, and run scalar.
