@@ -81,7 +81,8 @@ struct GaussianKernel {
 
     // The same over arrays, in a loop the compiler vectorises (the sums over them stay with the
     // caller, in its order).
-    [[RSPH_VECTOR_CLONES]] static void w_and_dw_dh(const double* r, std::size_t n, double inv_h, double w0, double* w_out, double* dwdh_out) {
+    [[RSPH_VECTOR_CLONES]] static void w_and_dw_dh(const double* r, std::size_t n, double inv_h, double w0, double* w_out,
+                                                   double* dwdh_out) {
         for (std::size_t k = 0; k < n; ++k) {
             const double q = r[k] * inv_h;
             // No branch: every entry is evaluated (kernel_exp stays finite far beyond the support)
