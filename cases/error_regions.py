@@ -79,7 +79,8 @@ class Exact:
 
 def analyse(d):
     with open(os.path.join(d, "summary.json")) as f:
-        prm = json.load(f)["parameters"]
+        summary = json.load(f)
+    prm = summary["parameters"]
     snap = sorted(glob.glob(os.path.join(d, "snapshot_*.h5")))[-1]
     with h5py.File(snap, "r") as f:
         t = float(f["Header"].attrs["Time"])
@@ -103,9 +104,7 @@ def analyse(d):
     shares = [err[(x >= a) & (x < b)].sum() for a, b in zip(cuts[:-1], cuts[1:])]
     # label the "between" regions by their neighbours
     names = [f"{names[i - 1]} .. {names[i + 1]}" if n == "between" else n for i, n in enumerate(names)]
-    with open(os.path.join(d, "summary.json")) as f:
-        engine_l1 = json.load(f)["l1"]["rho"]
-    return prm["mass"], names, shares, engine_l1
+    return prm["mass"], names, shares, summary["l1"]["rho"]
 
 
 def main(argv):
