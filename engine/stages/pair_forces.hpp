@@ -80,8 +80,7 @@ void compute_kernel_terms(const Particles<D>& parts, std::vector<KernelTerm>& te
 
 // The interaction of the pair (b = left, a = right), one pair at a time: the stage itself
 // evaluates pairs in batches (stages/pair_batch.hpp), which are tested bitwise against this.
-// Callers pass the canonical order and
-// dx = x_a - x_b (minimum image), r = |dx|.
+// Callers pass the canonical order and dx = x_a - x_b (minimum image), r = |dx|.
 // `waves`: per-particle wave inputs where pair_states_are_particle_states(cfg), else null;
 // `terms`: per-particle kernel factors (GSPH/RSPH), else null; `grad`: the gradients (GSPH order 2).
 template <int D, class Kernel>
