@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# RSPH's observed convergence order on Test 1 (m = 0.006 ... 0.00075, four levels) over a grid of
+# the settings that move it: h_factor, cfl, rsph.sample_range and the Riemann solver. It backs the
+# README's statement that no setting of these keys brings all three orders to 1 (see Convergence).
+# Prints one line per setting: L1(rho) at m = 0.003, the three level-to-level orders and the
+# least-squares slope over the four levels.
+# Usage: cases/convergence_scan.sh [OUT_DIR]     (about 3 minutes on 2 cores)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/tests/setup.sh"
+out="${1:-$root/out/convergence_scan}"
+rm -rf "$out"
+mkdir -p "$out"
+
+run() {  # run TAG KEY=VALUE...
+    local tag=$1; shift
+    local sets=()
+    for kv in "$@"; do sets+=(--set "$kv"); done
+    "$root/build/rsph" converge "$root/cases/shock_tube_test1.yaml" --mass 0.006 --levels 4 --schemes rsph \
+        "${sets[@]}" --out "$out/$tag" > /dev/null
+    /usr/bin/python3 - "$out/$tag/convergence.csv" "$*" <<'EOF'
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+m = [float(r["mass"]) for r in rows]
+e = [float(r["l1_rho"]) for r in rows]
+orders = [math.log2(a / b) for a, b in zip(e, e[1:])]
+lx = [math.log(v) for v in m]; ly = [math.log(v) for v in e]
+mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+slope = sum((x - mx) * (y - my) for x, y in zip(lx, ly)) / sum((x - mx) ** 2 for x in lx)
+print("%-58s %.5f   %s   %.3f" % (sys.argv[2], e[1], " ".join("%.3f" % o for o in orders), slope))
+EOF
+}
+
+printf "%-58s %-9s %-19s %s\n" "setting" "L1(0.003)" "orders" "fit"
+for hf in 1.0 1.1 1.2; do
+    for cfl in 0.2 0.25; do
+        for w in 0.5 0.6 0.7 0.8; do
+            run "h${hf}_cfl${cfl}_w${w}" h_factor=$hf cfl=$cfl rsph.sample_range=$w
+        done
+    done
+done
+for solver in roe exact; do
+    run "h1.1_$solver" h_factor=1.1 riemann=$solver
+done
