@@ -8,54 +8,21 @@
 
 #include "riemann/exact.hpp"
 #include "riemann/sequence.hpp"
+#include "riemann_problems.hpp"
 
 using rsph::riemann::ExactSolution;
 using rsph::riemann::mirrored;
 using rsph::riemann::Primitive;
 using rsph::riemann::sound_speed;
+using rsph::test::finite;
+using rsph::test::random_state;
+using rsph::test::same;
 
 namespace {
 
 constexpr double gamma_ = 1.4;
 
 bool close_rel(double a, double b, double rtol) { return std::abs(a - b) <= rtol * std::max(std::abs(a), std::abs(b)); }
-
-bool same(const Primitive& a, const Primitive& b) { return a.rho == b.rho && a.u == b.u && a.p == b.p; }
-
-bool finite(const Primitive& w) { return std::isfinite(w.rho) && std::isfinite(w.u) && std::isfinite(w.p); }
-
-struct Case {
-    const char* name;
-    Primitive L, R;
-};
-
-// Toro tables 4.1 (data); the paper's Table 1 (tests 1-6); the vacuum-generating problem.
-const std::vector<Case>& problems() {
-    static const std::vector<Case> cases{
-        {"Toro 1", {1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}},
-        {"Toro 2", {1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}},
-        {"Toro 3", {1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}},
-        {"Toro 4", {1.0, 0.0, 0.01}, {1.0, 0.0, 100.0}},
-        {"Toro 5", {5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}},
-        {"paper 1", {1.0, 0.0, 1.0}, {0.25, 0.0, 0.1795}},
-        {"paper 2", {1.0, 0.0, 1.0}, {0.5, 0.0, 0.2}},
-        {"paper 3", {2.0, -1.0, 1.95}, {1.0, 1.0, 1.95}},
-        {"paper 4", {1.0, 8.0, 2.4}, {0.5, -0.25, 0.4}},
-        {"vacuum", {1.0, -5.0, 0.4}, {1.0, 5.0, 0.4}},
-        {"asymmetric", {0.3, 0.7, 2.5}, {4.0, -1.3, 0.02}},
-    };
-    return cases;
-}
-
-// Deterministic log-uniform positive states over many decades.
-Primitive random_state(std::uint64_t seed, std::uint64_t n) {
-    using rsph::riemann::uniform_from_counter;
-    const double rho = std::pow(10.0, -4.0 + 8.0 * uniform_from_counter(seed, 3 * n));
-    const double p = std::pow(10.0, -6.0 + 12.0 * uniform_from_counter(seed, 3 * n + 1));
-    const double q = uniform_from_counter(seed, 3 * n + 2);
-    const double u = (q < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -3.0 + 12.0 * std::abs(q - 0.5));
-    return {rho, u, p};
-}
 
 }  // namespace
 
@@ -197,7 +164,7 @@ TEST_CASE("exact: pure contact and uniform state are reproduced bitwise") {
 
 // Bitwise only without FP contraction (-ffp-contract=off on FMA targets; see primitive.hpp).
 TEST_CASE("exact: mirror symmetry (L, R) <-> (R', L') is bitwise") {
-    for (const auto& c : problems()) {
+    for (const auto& c : rsph::test::riemann_problems()) {
         CAPTURE(c.name);
         const ExactSolution a(c.L, c.R, gamma_);
         const ExactSolution b(mirrored(c.R), mirrored(c.L), gamma_);
@@ -215,7 +182,7 @@ TEST_CASE("exact: mirror symmetry (L, R) <-> (R', L') is bitwise") {
 }
 
 TEST_CASE("exact: Galilean invariance") {
-    for (const auto& c : problems()) {
+    for (const auto& c : rsph::test::riemann_problems()) {
         CAPTURE(c.name);
         for (double U : {0.75, -3.0}) {
             const ExactSolution a(c.L, c.R, gamma_);

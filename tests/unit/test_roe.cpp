@@ -8,51 +8,31 @@
 
 #include "riemann/exact.hpp"
 #include "riemann/roe.hpp"
-#include "riemann/sequence.hpp"
+#include "riemann_problems.hpp"
 
 using rsph::riemann::ExactSolution;
 using rsph::riemann::mirrored;
 using rsph::riemann::Primitive;
 using rsph::riemann::RoeSolution;
 using rsph::riemann::sound_speed;
+using rsph::test::finite;
+using rsph::test::random_state;
+using rsph::test::RiemannCase;
+using rsph::test::same;
 
 namespace {
 
 constexpr double gamma_ = 1.4;
 
-bool same(const Primitive& a, const Primitive& b) { return a.rho == b.rho && a.u == b.u && a.p == b.p; }
-
-bool finite(const Primitive& w) { return std::isfinite(w.rho) && std::isfinite(w.u) && std::isfinite(w.p); }
-
-struct Case {
-    const char* name;
-    Primitive L, R;
-};
-
-const std::vector<Case>& problems() {
-    static const std::vector<Case> cases{
-        {"Toro 1", {1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}},
-        {"Toro 2", {1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}},
-        {"Toro 3", {1.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}},
-        {"Toro 4", {1.0, 0.0, 0.01}, {1.0, 0.0, 100.0}},
-        {"Toro 5", {5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}},
-        {"paper 1", {1.0, 0.0, 1.0}, {0.25, 0.0, 0.1795}},
-        {"paper 4", {1.0, 8.0, 2.4}, {0.5, -0.25, 0.4}},
-        {"vacuum", {1.0, -5.0, 0.4}, {1.0, 5.0, 0.4}},
-        {"asymmetric", {0.3, 0.7, 2.5}, {4.0, -1.3, 0.02}},
-        {"u* beyond u~+c~", {1000.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}},
-        {"density floor", {1e-3, 0.0, 1.0}, {1e3, 0.0, 1e-3}},
-    };
+// The shared set plus two problems that stress the Roe average.
+const std::vector<RiemannCase>& problems() {
+    static const std::vector<RiemannCase> cases = [] {
+        std::vector<RiemannCase> v = rsph::test::riemann_problems();
+        v.push_back({"u* beyond u~+c~", {1000.0, 0.0, 1000.0}, {1.0, 0.0, 0.01}});
+        v.push_back({"density floor", {1e-3, 0.0, 1.0}, {1e3, 0.0, 1e-3}});
+        return v;
+    }();
     return cases;
-}
-
-Primitive random_state(std::uint64_t seed, std::uint64_t n) {
-    using rsph::riemann::uniform_from_counter;
-    const double rho = std::pow(10.0, -4.0 + 8.0 * uniform_from_counter(seed, 3 * n));
-    const double p = std::pow(10.0, -6.0 + 12.0 * uniform_from_counter(seed, 3 * n + 1));
-    const double q = uniform_from_counter(seed, 3 * n + 2);
-    const double u = (q < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -3.0 + 12.0 * std::abs(q - 0.5));
-    return {rho, u, p};
 }
 
 }  // namespace
@@ -132,8 +112,8 @@ TEST_CASE("roe: linearised star state and sampling regions") {
 }
 
 TEST_CASE("roe: positivity clamps") {
-    for (const auto& c : {Case{"Toro 2", {1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}},
-                          Case{"vacuum", {1.0, -5.0, 0.4}, {1.0, 5.0, 0.4}}}) {
+    for (const auto& c : {RiemannCase{"Toro 2", {1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}},
+                          RiemannCase{"vacuum", {1.0, -5.0, 0.4}, {1.0, 5.0, 0.4}}}) {
         CAPTURE(c.name);
         const RoeSolution r(c.L, c.R, gamma_);
         CHECK(r.star().p == 0.0);  // linearised p* < 0, clamped
