@@ -10,6 +10,7 @@
 #include "cases/free_jet_case.hpp"
 #include "cases/run_summary.hpp"
 #include "cases/scheme_keys.hpp"
+#include "driver/restart.hpp"
 #include "driver/run_loop.hpp"
 #include "io/particle_snapshot.hpp"
 #include "io/checkpoint.hpp"
@@ -88,13 +89,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     csv << "time,jet_front,momentum_estimate,jet_mass,particles\n";
     nlohmann::json restored_outputs = nlohmann::json::array();
     if (opt.restart) {
-        // The state right after the step that reached the checkpoint time: continuing from it
-        // repeats the uninterrupted run exactly. Only t_end may differ from the original run.
-        const auto meta = io::read_checkpoint(*opt.restart / "checkpoint.bin", ctx.parts);
-        io::require_same_keys_but_t_end(params, free_jet_schema(), meta, *opt.restart);
-        ctx.time = meta.at("time").get<double>();
-        ctx.step = meta.at("step").get<std::uint64_t>();
-        ctx.dt = meta.at("dt").get<double>();  // the density stage's h extrapolation reads it
+        const auto meta = restore_checkpoint(ctx, *opt.restart, params, free_jet_schema());
         res.wall_seconds_before = meta.at("wall_seconds").get<double>();
         bc.next_id = meta.at("next_id").get<std::uint64_t>();
         bc.injected = meta.at("injected").get<std::uint64_t>();
@@ -140,20 +135,15 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     const auto t0 = std::chrono::steady_clock::now();
     auto on_checkpoint = [&](Context& c, Particles<3>& raw) {
         if (!out) return;
-        nlohmann::json meta;
-        meta["time"] = c.time;
-        meta["step"] = c.step;
-        meta["dt"] = c.dt;
+        nlohmann::json meta = checkpoint_header(c, params, free_jet_schema(), *out);
         meta["wall_seconds"] = res.wall_seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         meta["next_id"] = bc.next_id;
         meta["injected"] = bc.injected;
         meta["removed"] = bc.removed;
         meta["max_particles"] = max_particles;
-        meta["parameters"] = params.to_json(free_jet_schema());
         meta["csv"] = csv.str();
         meta["front"] = nlohmann::json::array();
         for (const auto& f : res.front) meta["front"].push_back({f.time, f.front, f.estimate, f.jet_mass, f.particles});
-        meta["outputs"] = out->entries_json();
         io::write_checkpoint(*opt.out / "checkpoint.bin", raw, meta);
     };
     RunControl ctl;

@@ -7,6 +7,7 @@
 #include "cases/run_summary.hpp"
 #include "cases/scheme_keys.hpp"
 #include "cases/shock_tube_case.hpp"
+#include "driver/restart.hpp"
 #include "driver/run_loop.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_snapshot.hpp"
@@ -49,13 +50,7 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     res.start = conserved_totals(ctx.parts);
     nlohmann::json restored_outputs = nlohmann::json::array();
     if (opt.restart) {
-        // As for the free jet: the state right after the step that reached the checkpoint time,
-        // so the continued run repeats the uninterrupted one bit for bit; only t_end may differ.
-        const auto meta = io::read_checkpoint(*opt.restart / "checkpoint.bin", ctx.parts);
-        io::require_same_keys_but_t_end(params, shock_tube_schema(), meta, *opt.restart);
-        ctx.time = meta.at("time").get<double>();
-        ctx.step = meta.at("step").get<std::uint64_t>();
-        ctx.dt = meta.at("dt").get<double>();  // the density stage's h extrapolation reads it
+        const auto meta = restore_checkpoint(ctx, *opt.restart, params, shock_tube_schema());
         res.start = ConservedTotals::from_json(meta.at("start"));  // of the run's t = 0
         restored_outputs = meta.at("outputs");
     }
@@ -71,13 +66,8 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     };
     auto on_checkpoint = [&](Context& c, Particles<1>& raw) {
         if (!out) return;
-        nlohmann::json meta;
-        meta["time"] = c.time;
-        meta["step"] = c.step;
-        meta["dt"] = c.dt;
-        meta["parameters"] = params.to_json(shock_tube_schema());
+        nlohmann::json meta = checkpoint_header(c, params, shock_tube_schema(), *out);
         meta["start"] = res.start.to_json();
-        meta["outputs"] = out->entries_json();
         io::write_checkpoint(*opt.out / "checkpoint.bin", raw, meta);
     };
     RunControl ctl;
