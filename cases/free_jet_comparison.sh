@@ -8,6 +8,7 @@
 # Resumable: a run whose summary.json says it reached t_end is kept; one that left a checkpoint
 # (killed, or the session ended) is continued from it with --restart, bitwise as if it had never
 # stopped. RSPH_COMPARISON_ONLY="rsph gsph" limits the runs (the plot then waits for all five).
+# Each run appends its progress lines to OUT_DIR.<run>.log (`tail -f` it to follow a long run).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tests/setup.sh"
@@ -31,8 +32,10 @@ for v in ${RSPH_COMPARISON_ONLY:-${order[@]}}; do
   resume=()
   if [ -f "$out/$v/checkpoint.bin" ]; then resume=(--restart "$out/$v"); echo "$v: continuing from its checkpoint"
   else echo "$v: starting"; fi
+  echo "$v: progress (simulated time, step, particles, ETA) every 100 steps in $out.$v.log"
   # shellcheck disable=SC2086
-  "$rsph" run "$case" --quiet --out "$out/$v" "${resume[@]}" ${sets[$v]} > "$out.$v.log" 2>&1 || { cat "$out.$v.log" >&2; exit 3; }
+  "$rsph" run "$case" --progress-every 100 --out "$out/$v" "${resume[@]}" ${sets[$v]} >> "$out.$v.log" 2>&1 ||
+    { tail -n 20 "$out.$v.log" >&2; exit 3; }
 done
 echo "wall time: $(( $(date +%s) - start )) s (this invocation)"
 for v in "${order[@]}"; do finished "$out/$v" || { echo "not all runs are complete: no table yet"; exit 0; }; done
