@@ -9,7 +9,6 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tests/setup.sh"
 out="${1:-$root/out/convergence_scan}"
-rm -rf "$out"
 mkdir -p "$out"
 
 run() {  # run TAG KEY=VALUE...
