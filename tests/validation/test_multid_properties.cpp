@@ -1,12 +1,14 @@
 // The whole step in 2D and 3D: on a closed (periodic) box every scheme keeps total momentum to
 // round-off (each pair's state is the same from both sides), GSPH and RSPH with the time-centred
 // update of eq. (25) also total energy, and a 2D run is bitwise the same on 1 and 2 threads
-// (3D: test_scheme_properties.cpp).
+// (3D: test_scheme_properties.cpp); a uniform boost only translates the solution.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <tbb/global_control.h>
 
@@ -34,9 +36,11 @@ const Variant variants[] = {
 
 // n^D jittered cells of a periodic box, a density jump (1 | 0.5) at half of x, uniform pressure,
 // random subsonic velocities (|v_k| <= 0.15, c = 1.18 on the dense side); `steps` steps.
+// `boost` is added to every velocity; `time` receives the final time.
 template <int D>
 rsph::Particles<D> run_box(const Variant& v, int n, int steps, int threads, rsph::ConservedTotals& start,
-                           rsph::ConservedTotals& end) {
+                           rsph::ConservedTotals& end, const rsph::Vec<D>& boost = rsph::Vec<D>::Zero(),
+                           double* time = nullptr) {
     tbb::global_control g(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
     rsph::StepContext<D> ctx;
     ctx.box.hi = rsph::Vec<D>::Constant(n);
@@ -54,7 +58,7 @@ rsph::Particles<D> run_box(const Variant& v, int n, int steps, int threads, rsph
             x[k] = static_cast<double>(rest % n) + 0.5 + jitter(rng);
             rest /= n;
         }
-        for (int k = 0; k < D; ++k) u[k] = jitter(rng);
+        for (int k = 0; k < D; ++k) u[k] = jitter(rng) + boost[k];
         const double rho = x[0] < 0.5 * n ? 1.0 : 0.5;
         ctx.parts.append(x, u, rho, rho, 1.0, 2.5 / rho, ctx.density.h_factor, static_cast<std::uint64_t>(c),
                          rsph::ParticleKind::fluid);
@@ -66,6 +70,7 @@ rsph::Particles<D> run_box(const Variant& v, int n, int steps, int threads, rsph
         graph.run_step();
     }
     end = rsph::conserved_totals(ctx.parts);
+    if (time) *time = ctx.time;
     return ctx.parts;
 }
 
@@ -104,5 +109,40 @@ TEST_CASE("2D box: bitwise identical results with 1 and 2 threads") {  // 1024 p
         CHECK(one.e == two.e);
         CHECK(one.rho == two.rho);
         CHECK(one.h == two.h);
+    }
+}
+
+template <int D>
+void check_boost(const Variant& v, int n) {
+    rsph::Vec<D> boost;
+    for (int k = 0; k < D; ++k) boost[k] = 0.7 - 0.3 * k;  // transonic, not along an axis
+    rsph::ConservedTotals s0, e0, s1, e1;
+    double t0 = 0.0, t1 = 0.0;
+    const auto rest = run_box<D>(v, n, 10, 2, s0, e0, rsph::Vec<D>::Zero(), &t0);
+    const auto moving = run_box<D>(v, n, 10, 2, s1, e1, boost, &t1);
+    CHECK(t1 == doctest::Approx(t0).epsilon(1e-12));  // the time step does not see the frame
+    // The spatial sort may order the two runs differently: match particles by id.
+    std::vector<std::size_t> at(rest.size());
+    for (std::size_t i = 0; i < moving.size(); ++i) at[moving.id[i]] = i;
+    double dx = 0.0, dv = 0.0, de = 0.0;
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+        const std::size_t j = at[rest.id[i]];
+        rsph::Vec<D> d = moving.x[j] - boost * t1 - rest.x[i];
+        for (int k = 0; k < D; ++k) d[k] -= n * std::round(d[k] / n);  // periodic images
+        dx = std::max(dx, d.norm());
+        dv = std::max(dv, (moving.v[j] - boost - rest.v[i]).norm());
+        de = std::max(de, std::abs(moving.e[j] - rest.e[i]) / rest.e[i]);
+    }
+    MESSAGE(D << "D " << std::string(v.name) << ": max |dx| " << dx << ", |dv| " << dv << ", |de|/e " << de);
+    CHECK(dx < 1e-12);
+    CHECK(dv < 1e-12);
+    CHECK(de < 1e-12);
+}
+
+TEST_CASE("2D and 3D periodic boxes: a uniform boost only translates the solution") {
+    for (const auto& v : variants) {
+        CAPTURE(v.name);
+        check_boost<2>(v, 32);
+        check_boost<3>(v, 9);
     }
 }
