@@ -1,6 +1,7 @@
 // The free jet's boundaries on the coarse preset: an ambient box with outlets and no jet stays at
 // rest; the inlet injects rho v per column cross-section; ids stay unique; gas leaves through the
-// outlets and never through the wall.
+// outlets and never through the wall; a continued run and a run on 1 or 2 threads are bitwise the
+// uninterrupted 2-thread run.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -9,6 +10,8 @@
 #include <set>
 
 #include <unistd.h>
+
+#include <tbb/global_control.h>
 
 #include "cases/free_jet_case.hpp"
 #include "cases/free_jet_run.hpp"
@@ -125,4 +128,30 @@ TEST_CASE("free jet: a run continued from its checkpoint is bitwise the uninterr
                                        bad),
                     rsph::io::ParamError);
     fs::remove_all(dir);
+}
+
+TEST_CASE("free jet: bitwise the same on 1 and 2 threads while particles enter") {
+    const auto params = jet_params({"scheme=rsph", "t_end=0.02"});
+    rsph::FreeJetResult one, two;
+    {
+        tbb::global_control g(tbb::global_control::max_allowed_parallelism, 1);
+        one = rsph::run_free_jet(params, {});
+    }
+    {
+        tbb::global_control g(tbb::global_control::max_allowed_parallelism, 2);
+        two = rsph::run_free_jet(params, {});
+    }
+    REQUIRE(one.failure.empty());
+    REQUIRE(two.failure.empty());
+    MESSAGE("injected " << one.injected << ", removed " << one.removed << " in " << one.steps << " steps");
+    CHECK(one.injected > 0);
+    CHECK(one.steps == two.steps);
+    CHECK(one.injected == two.injected);
+    CHECK(one.removed == two.removed);
+    CHECK(one.final_state.id == two.final_state.id);  // the new ids too
+    CHECK(one.final_state.x == two.final_state.x);
+    CHECK(one.final_state.v == two.final_state.v);
+    CHECK(one.final_state.e == two.final_state.e);
+    CHECK(one.final_state.rho == two.final_state.rho);
+    CHECK(one.final_state.h == two.final_state.h);
 }
