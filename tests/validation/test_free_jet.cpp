@@ -1,7 +1,7 @@
 // The free jet's boundaries on the coarse preset: an ambient box with outlets and no jet stays at
 // rest; the inlet injects rho v per column cross-section; ids stay unique; gas leaves through the
-// outlets and never through the wall; a continued run and a run on 1 or 2 threads are bitwise the
-// uninterrupted 2-thread run.
+// outlets and never through the wall; a continued run is bitwise the uninterrupted one, and 1 and
+// 2 threads give bitwise the same run.
 #include <doctest/doctest.h>
 
 #include <algorithm>
