@@ -87,10 +87,10 @@ t_end: 0.02
 boundary: far_field
 )";
 
-// test1 with the line starting with `prefix` replaced (empty: deleted).
-std::string with_line(const std::string& prefix, const std::string& line) {
+// `text` with the line starting with `prefix` replaced (empty: deleted).
+std::string with_line(const std::string& text, const std::string& prefix, const std::string& line) {
     std::string out;
-    for (const auto& l : lines_of(test1)) {
+    for (const auto& l : lines_of(text)) {
         if (l.rfind(prefix, 0) == 0) {
             if (!line.empty()) out += line + "\n";
         } else {
@@ -125,20 +125,20 @@ TEST_CASE("cli: bad case files fail with one line naming the key and the file, a
     };
     const std::vector<Bad> cases = {
         {"unknown_key", test1 + "colour: blue\n", "colour"},
-        {"missing_key", with_line("left:", "left: {p: 1.0, v: 0}"), "left.rho"},
-        {"wrong_type", with_line("mass:", "mass: abc"), "mass"},
-        {"rho_negative", with_line("left:", "left: {rho: -1, p: 1.0, v: 0}"), "left.rho"},
-        {"rho_zero", with_line("right:", "right: {rho: 0, p: 0.1795, v: 0}"), "right.rho"},
-        {"p_zero", with_line("right:", "right: {rho: 0.25, p: 0, v: 0}"), "right.p"},
-        {"p_negative", with_line("left:", "left: {rho: 1.0, p: -2, v: 0}"), "left.p"},
-        {"t_end_zero", with_line("t_end:", "t_end: 0"), "t_end"},
-        {"t_end_negative", with_line("t_end:", "t_end: -0.1"), "t_end"},
+        {"missing_key", with_line(test1, "left:", "left: {p: 1.0, v: 0}"), "left.rho"},
+        {"wrong_type", with_line(test1, "mass:", "mass: abc"), "mass"},
+        {"rho_negative", with_line(test1, "left:", "left: {rho: -1, p: 1.0, v: 0}"), "left.rho"},
+        {"rho_zero", with_line(test1, "right:", "right: {rho: 0, p: 0.1795, v: 0}"), "right.rho"},
+        {"p_zero", with_line(test1, "right:", "right: {rho: 0.25, p: 0, v: 0}"), "right.p"},
+        {"p_negative", with_line(test1, "left:", "left: {rho: 1.0, p: -2, v: 0}"), "left.p"},
+        {"t_end_zero", with_line(test1, "t_end:", "t_end: 0"), "t_end"},
+        {"t_end_negative", with_line(test1, "t_end:", "t_end: -0.1"), "t_end"},
         {"unknown_scheme", test1 + "scheme: foo\n", "scheme"},
         {"unknown_riemann", test1 + "riemann: godunov\n", "riemann"},
-        {"x_interface_outside", with_line("x_interface:", "x_interface: 0.9"), "x_interface"},
+        {"x_interface_outside", with_line(test1, "x_interface:", "x_interface: 0.9"), "x_interface"},
     };
     TempDir tmp;
-    for (const auto& c : cases) {
+    auto check_refused = [&](const Bad& c) {
         CAPTURE(c.name);
         const fs::path file = tmp.path / (std::string(c.name) + ".yaml");
         const fs::path out = tmp.path / (std::string("out_") + c.name);
@@ -153,7 +153,21 @@ TEST_CASE("cli: bad case files fail with one line naming the key and the file, a
             CHECK(lines[0].find(quoted(c.key)) != std::string::npos);
         }
         CHECK_FALSE(fs::exists(out));
-    }
+    };
+    for (const auto& c : cases) check_refused(c);
+    // the free jet's keys: the coarse preset with one line changed
+    const std::string jet = slurp(fs::path(RSPH_SOURCE_DIR) / "cases" / "free_jet_small.yaml");
+    const std::vector<Bad> jet_cases = {
+        {"jet_unknown_key", jet + "nozzle_angle: 3\n", "nozzle_angle"},
+        {"jet_missing_spacing", with_line(jet, "spacing:", ""), "spacing"},
+        {"jet_spacing_negative", with_line(jet, "spacing:", "spacing: -4"), "spacing"},
+        {"jet_speed_zero", with_line(jet, "nozzle:", "nozzle: {radius: 8.0, speed: 0}"), "nozzle.speed"},
+        {"jet_nozzle_too_wide", with_line(jet, "nozzle:", "nozzle: {radius: 40.0, speed: 500.0}"), "nozzle.radius"},
+        {"jet_ambient_p_zero", with_line(jet, "ambient:", "ambient: {p: 0, T: 273.0}"), "ambient.p"},
+        {"jet_box_wrong_type", with_line(jet, "box:", "box: {x: wide, y: 64.0, z: 192.0}"), "box.x"},
+        {"jet_unknown_scheme", with_line(jet, "scheme:", "scheme: godunov"), "scheme"},
+    };
+    for (const auto& c : jet_cases) check_refused(c);
     // --set is validated the same way, and the default output folder is not created either
     write(tmp.path / "good.yaml", test1);
     const Result r = run_rsph(tmp.path, "run good.yaml --set left.density=1 --quiet");
