@@ -1,5 +1,6 @@
 // A free-jet run killed with SIGKILL keeps a complete checkpoint (it is written under a temporary
-// name and renamed) and `rsph run --restart DIR` finishes it.
+// name and renamed) and `rsph run --restart DIR` finishes it; its summary.json has the whole run's
+// counters, jet fronts and stage times.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -8,6 +9,8 @@
 #include <string>
 
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
@@ -40,5 +43,26 @@ TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart complet
     int lines = 0;
     for (std::string l; std::getline(csv, l);) ++lines;
     CHECK(lines == 7);  // header + 6 output times
+    // summary.json of the continued run: the whole run's counters, fronts and stage times
+    std::ifstream sj(dir / "run" / "summary.json");
+    const auto j = nlohmann::json::parse(sj);
+    CHECK(j.at("status") == "ok");
+    CHECK(j.at("time").get<double>() == doctest::Approx(0.05));
+    CHECK(j.at("steps").get<int>() > 0);
+    CHECK(j.at("particle_updates_per_second").get<double>() > 0.0);
+    CHECK(j.at("wall_seconds_total").get<double>() >= j.at("wall_seconds").get<double>());
+    const auto& parts = j.at("particles");
+    CHECK(parts.at("max").get<std::size_t>() >= parts.at("final").get<std::size_t>());
+    CHECK(parts.at("injected").get<std::size_t>() > 0);
+    for (const char* stage : {"neighbours", "density", "pairs", "timestep", "pair_forces", "integrate", "boundaries"})
+        CHECK(j.at("stage_seconds").at(stage).get<double>() >= 0.0);
+    const auto& front = j.at("jet_front");
+    REQUIRE(front.size() == 6);
+    for (const auto& f : front) {
+        // jet and ambient gas have the same state here, so v_j / (1 + sqrt(rho_a / rho_j)) = v_j / 2
+        CHECK(f.at("estimate").get<double>() == doctest::Approx(250.0 * f.at("time").get<double>()));
+        CHECK(f.at("front").get<double>() >= 0.0);
+    }
+    CHECK(front.back().at("front").get<double>() > 0.0);
     fs::remove_all(dir);
 }
