@@ -1,11 +1,12 @@
 // A free-jet run killed with SIGKILL keeps a complete checkpoint (it is written under a temporary
 // name and renamed) and `rsph run --restart DIR` finishes it; its summary.json has the whole run's
-// counters, jet fronts and stage times.
+// counters, jet fronts and stage times; cases/free_jet_status.py reports both states.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <unistd.h>
@@ -13,6 +14,20 @@
 #include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// stdout of cases/free_jet_status.py on `out` (the comparison's layout: out/<run>/).
+std::string comparison_status(const fs::path& out) {
+    const fs::path log = out / "status.txt";
+    const std::string cmd = "/usr/bin/python3 '" + std::string(RSPH_SOURCE_DIR) + "/cases/free_jet_status.py' '" +
+                            out.string() + "' > '" + log.string() + "' 2>&1";
+    if (std::system(cmd.c_str()) != 0) return "failed";
+    std::ifstream is(log);
+    return std::string(std::istreambuf_iterator<char>(is), {});
+}
+
+}  // namespace
 
 TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart completes the run") {
     const fs::path dir = fs::temp_directory_path() / ("rsph_kill_" + std::to_string(::getpid()));
@@ -22,8 +37,8 @@ TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart complet
     const std::string kase = std::string(RSPH_SOURCE_DIR) + "/cases/free_jet_small.yaml";
     const std::string keys = " --set t_end=0.05 --set checkpoint.interval=0.005 --set output.interval=0.01 --quiet";
     // killed with SIGKILL shortly after its first checkpoint (the run takes ~8 s on 2 cores)
-    const fs::path ckpt = dir / "run" / "checkpoint.bin";
-    const std::string run = "(" + bin + " run " + kase + keys + " --out " + (dir / "run").string() + " > " +
+    const fs::path ckpt = dir / "rsph" / "checkpoint.bin";
+    const std::string run = "(" + bin + " run " + kase + keys + " --out " + (dir / "rsph").string() + " > " +
                             (dir / "log").string() + " 2>&1 & pid=$!; while [ ! -f " + ckpt.string() +
                             " ] && kill -0 $pid 2>/dev/null; do sleep 0.05; done; sleep 0.3; kill -9 $pid 2>/dev/null;"
                             " wait $pid 2>/dev/null; echo $? > " + (dir / "status").string() + ")";
@@ -32,19 +47,24 @@ TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart complet
     int code = -1;
     st >> code;
     CHECK((code == 137 || code == 0));  // killed, or finished first on a fast machine
-    REQUIRE(fs::exists(dir / "run" / "checkpoint.bin"));
-    for (const auto& e : fs::directory_iterator(dir / "run"))
+    REQUIRE(fs::exists(dir / "rsph" / "checkpoint.bin"));
+    for (const auto& e : fs::directory_iterator(dir / "rsph"))
         if (e.path().extension() == ".h5") CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
-    const std::string cont = bin + " run " + kase + keys + " --restart " + (dir / "run").string() + " > " +
+    // the comparison's status script sees the run at its checkpoint
+    const std::string killed = comparison_status(dir);
+    CAPTURE(killed);
+    CHECK((killed.find("rsph      at t = ") != std::string::npos || code == 0));
+    CHECK(killed.find("gsph      not started") != std::string::npos);
+    const std::string cont = bin + " run " + kase + keys + " --restart " + (dir / "rsph").string() + " > " +
                              (dir / "log2").string() + " 2>&1";
     CHECK(std::system(cont.c_str()) == 0);
-    CHECK(fs::exists(dir / "run" / "snapshot_0005.h5"));  // t = 0, 0.01, ..., 0.05
-    std::ifstream csv(dir / "run" / "jet_front.csv");
+    CHECK(fs::exists(dir / "rsph" / "snapshot_0005.h5"));  // t = 0, 0.01, ..., 0.05
+    std::ifstream csv(dir / "rsph" / "jet_front.csv");
     int lines = 0;
     for (std::string l; std::getline(csv, l);) ++lines;
     CHECK(lines == 7);  // header + 6 output times
     // summary.json of the continued run: the whole run's counters, fronts and stage times
-    std::ifstream sj(dir / "run" / "summary.json");
+    std::ifstream sj(dir / "rsph" / "summary.json");
     const auto j = nlohmann::json::parse(sj);
     CHECK(j.at("status") == "ok");
     CHECK(j.at("time").get<double>() == doctest::Approx(0.05));
@@ -64,5 +84,8 @@ TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart complet
         CHECK(f.at("front").get<double>() >= 0.0);
     }
     CHECK(front.back().at("front").get<double>() > 0.0);
+    const std::string done = comparison_status(dir);
+    CAPTURE(done);
+    CHECK(done.find("rsph      done: t = 0.05 s") != std::string::npos);
     fs::remove_all(dir);
 }

@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""Where a free-jet comparison stands (cases/free_jet_comparison.sh writes OUT_DIR/<run>/).
+
+usage: free_jet_status.py OUT_DIR [T_END]   (T_END: default, each run's own t_end)
+One line per run: done (steps, wall time summed over its sittings), in progress (time, step and
+wall time of its last checkpoint, and an ETA from its own pace so far), or not started. Reads
+only summary.json and the JSON header of checkpoint.bin, so it is cheap while the runs go on.
+"""
+import json
+import os
+import struct
+import sys
+
+RUNS = ("sph_a0.3", "sph_a1", "sph_a2", "gsph", "rsph")
+
+
+def checkpoint_header(path):
+    with open(path, "rb") as f:
+        head = f.read(16)  # 8-byte magic, then the header length
+        (length,) = struct.unpack("<Q", head[8:16])
+        return json.loads(f.read(length))
+
+
+def main():
+    if len(sys.argv) not in (2, 3):
+        sys.exit(__doc__)
+    out = sys.argv[1]
+    t_arg = float(sys.argv[2]) if len(sys.argv) == 3 else None
+    for run in RUNS:
+        d = os.path.join(out, run)
+        summary = os.path.join(d, "summary.json")
+        if os.path.exists(summary):
+            with open(summary) as f:
+                s = json.load(f)
+            t_end = t_arg if t_arg is not None else s["parameters"]["t_end"]
+            if s.get("status") == "ok" and abs(s.get("time", 0.0) - t_end) < 1e-9:
+                wall = s.get("wall_seconds_total", s.get("wall_seconds", 0.0))
+                print(f"{run:9s} done: t = {s['time']:g} s, {s['steps']} steps, {wall:,.0f} s of wall time")
+                continue
+        ckpt = os.path.join(d, "checkpoint.bin")
+        if os.path.exists(ckpt):
+            m = checkpoint_header(ckpt)
+            t_end = t_arg if t_arg is not None else m["parameters"]["t_end"]
+            t, wall = m["time"], m["wall_seconds"]
+            eta = wall / t * (t_end - t) if t > 0 else float("nan")
+            print(f"{run:9s} at t = {t:.3g} s (checkpoint), step {m['step']}, {wall:,.0f} s of wall time; "
+                  f"ETA ~{eta / 3600:.1f} h at its pace so far")
+        else:
+            print(f"{run:9s} not started")
+
+
+if __name__ == "__main__":
+    main()
