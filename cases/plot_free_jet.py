@@ -5,7 +5,7 @@ usage: plot_free_jet.py OUT_DIR RUN [RUN ...]   (RUN: a folder under OUT_DIR wri
 Prints the Markdown table of jet-front distances (jet_front.csv of each run) and writes
 OUT_DIR/free_jet_slices.png: the slab -9 m < y < 9 m seen from the front at the paper's times
 1.5 s and 3.0 s where the runs have snapshots there, else at the last two output times; jet gas
-(Origin 1) red, ambient blue.
+(Origin 1) red, ambient blue; the view ends at 1.5 times the highest jet gas.
 """
 import csv
 import glob
@@ -39,20 +39,27 @@ def snapshot_time(path):
 snaps = sorted(glob.glob(os.path.join(out, runs[0], "snapshot_*.h5")))
 paper = [s for s in snaps if any(abs(snapshot_time(s) - t) < 1e-9 for t in (1.5, 3.0))]
 shown = paper if len(paper) == 2 else snaps[-2:]
-fig, axes = plt.subplots(len(shown), len(runs), figsize=(3.2 * len(runs), 5.5 * len(shown)), squeeze=False)
+panels = {}  # (snapshot, run) -> (x, origin, time)
+for snap in shown:
+    for r in runs:
+        with h5py.File(os.path.join(out, r, os.path.basename(snap)), "r") as f:
+            panels[snap, r] = (f["PartType0/Coordinates"][:], f["PartType0/Origin"][:], float(f["Header"].attrs["Time"]))
+# Show the box up to 1.5 times the highest jet gas (in steps of 50 m), not the empty top of a tall box.
+top = max(x[:, 2].max() for x, _, _ in panels.values())
+jet_top = max((x[o == 1, 2].max() for x, o, _ in panels.values() if (o == 1).any()), default=top)
+z_hi = min(top, 50.0 * (int(1.5 * jet_top / 50.0) + 1))
+fig, axes = plt.subplots(len(shown), len(runs), figsize=(3.2 * len(runs), 1.0 + 4.5 * len(shown) * min(1.0, z_hi / 200.0)),
+                         squeeze=False)
 for row, snap in enumerate(shown):
-    name = os.path.basename(snap)
     for col, r in enumerate(runs):
         ax = axes[row][col]
-        with h5py.File(os.path.join(out, r, name), "r") as f:
-            x = f["PartType0/Coordinates"][:]
-            o = f["PartType0/Origin"][:]
-            t = float(f["Header"].attrs["Time"])
-        slab = (x[:, 1] > -9.0) & (x[:, 1] < 9.0)
+        x, o, t = panels[snap, r]
+        slab = (x[:, 1] > -9.0) & (x[:, 1] < 9.0) & (x[:, 2] <= z_hi)
         for origin, colour in ((0, "tab:blue"), (1, "tab:red")):
             s = slab & (o == origin)
             ax.scatter(x[s, 0], x[s, 2], s=2, c=colour, linewidths=0)
         ax.set_aspect("equal")
+        ax.set_ylim(-0.02 * z_hi, z_hi)
         ax.set_title(f"{r}, t = {t:g} s", fontsize=9)
         ax.set_xlabel("x [m]")
         if col == 0:
