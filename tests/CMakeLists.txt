@@ -18,6 +18,18 @@ add_test(NAME validation COMMAND rsph_validation_tests)
 add_test(NAME client_run COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --quiet
          --out ${CMAKE_CURRENT_BINARY_DIR}/client_run --set output.interval=0.05)
 set_tests_properties(client_run PROPERTIES FIXTURES_SETUP client_run)
+# The command line writes bitwise the same snapshots, jet-front table and results on 1 and 2
+# threads: 27 steps of the coarse free jet (32,000 particles in 16 blocks, gas entering), compared
+# dataset by dataset with the tool that bench/compare_builds.sh uses to compare two builds.
+foreach(threads 1 2)
+  add_test(NAME free_jet_cli_${threads}_threads COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/free_jet_small.yaml
+           --quiet --threads ${threads} --out ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_${threads}_threads
+           --set t_end=0.01 --set output.interval=0.005)
+  set_tests_properties(free_jet_cli_${threads}_threads PROPERTIES FIXTURES_SETUP free_jet_cli_${threads})
+endforeach()
+add_test(NAME free_jet_cli_bitwise COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/compare_snapshots.py
+         ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_1_threads ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_2_threads)
+set_tests_properties(free_jet_cli_bitwise PROPERTIES FIXTURES_REQUIRED "free_jet_cli_1;free_jet_cli_2")
 # The L1 split by waves (cases/error_regions.py) adds up to the engine's L1 with an exact solution of its own.
 add_test(NAME error_regions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/error_regions.py --check
          ${CMAKE_CURRENT_BINARY_DIR}/client_run)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Do two builds of rsph give bitwise the same results? Runs all six Table 1 tests in seven
+# scheme/solver variants and the first 0.1 s of the coarse free jet (every scheme) with each
+# binary and compares every dataset of every snapshot bit for bit (bench/compare_snapshots.py).
+# Usage: bench/compare_builds.sh RSPH_A RSPH_B [OUT_DIR]
+#   e.g. the default build against one without AVX2 clones (the path CPUs without AVX2 take):
+#   cmake -S . -B build-sse2 -DRSPH_CLONES=OFF && cmake --build build-sse2 --target rsph
+#   bench/compare_builds.sh build/rsph build-sse2/rsph
+# Exit status 0 when every run matches, 1 when one differs (its first differing field is printed).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+[ $# -ge 2 ] || { sed -n '2,9p' "$0" >&2; exit 2; }
+bins=("$1" "$2")
+for b in "${bins[@]}"; do [ -x "$b" ] || { echo "compare_builds.sh: $b is not an executable" >&2; exit 2; }; done
+out="${3:-$(mktemp -d)}"
+mkdir -p "$out"
+declare -A sets=([rsph]="--set scheme=rsph" [sph]="--set scheme=sph"
+                 [gsph1_hllc]="--set scheme=gsph --set gsph.order=1 --set riemann=hllc"
+                 [gsph1_roe]="--set scheme=gsph --set gsph.order=1 --set riemann=roe"
+                 [gsph1_exact]="--set scheme=gsph --set gsph.order=1 --set riemann=exact"
+                 [gsph2]="--set scheme=gsph --set gsph.order=2"
+                 [rsph_exact]="--set scheme=rsph --set riemann=exact")
+runs=()
+for n in 1 2 3 4 5 6; do
+  for v in rsph sph gsph1_hllc gsph1_roe gsph1_exact gsph2 rsph_exact; do
+    runs+=("test${n}_$v|$root/cases/shock_tube_test$n.yaml|${sets[$v]}")
+  done
+done
+for v in rsph sph gsph1_hllc gsph2; do
+  runs+=("free_jet_$v|$root/cases/free_jet_small.yaml|${sets[$v]} --set t_end=0.1")
+done
+status=0
+for r in "${runs[@]}"; do
+  IFS='|' read -r name case args <<< "$r"
+  for i in 0 1; do
+    # shellcheck disable=SC2086
+    "${bins[$i]}" run "$case" --quiet --threads 2 --out "$out/$i/$name" $args > /dev/null
+  done
+  if /usr/bin/python3 "$root/bench/compare_snapshots.py" "$out/0/$name" "$out/1/$name"; then
+    echo "$name: bitwise the same"
+  else
+    echo "$name: DIFFERENT"; status=1
+  fi
+done
+echo "runs in $out"
+exit $status
