@@ -1,6 +1,9 @@
 #pragma once
 // Shared by the Riemann-solver tests (exact, HLLC, Roe): the problem set every solver is checked
-// on, bitwise state comparison, and deterministic random states over many decades.
+// on, bitwise state comparison, deterministic random states over many decades, and the mirror
+// symmetry check that each solver must pass bitwise.
+#include <doctest/doctest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -49,6 +52,30 @@ inline Primitive random_state(std::uint64_t seed, std::uint64_t n) {
     const double q = uniform_from_counter(seed, 3 * n + 2);
     const double u = (q < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -3.0 + 12.0 * std::abs(q - 0.5));
     return {rho, u, p};
+}
+
+// Mirror symmetry, bitwise: the problem (L, R) seen from the other side is (R', L') with the
+// velocities negated, so its star state, star densities and samples are mirror images. Bitwise
+// only without FP contraction (-ffp-contract=off on FMA targets; see primitive.hpp).
+// `also(a, b)` adds the checks of a solver's own quantities (wave speeds, vacuum).
+template <class Solution, class Also>
+void check_mirror_symmetry(const std::vector<RiemannCase>& cases, double gamma, Also&& also) {
+    using riemann::mirrored;
+    for (const auto& c : cases) {
+        CAPTURE(c.name);
+        const Solution a(c.L, c.R, gamma);
+        const Solution b(mirrored(c.R), mirrored(c.L), gamma);
+        CHECK(a.star().p == b.star().p);
+        CHECK(a.star().u == -b.star().u);
+        CHECK(a.rho_star_left() == b.rho_star_right());
+        CHECK(a.rho_star_right() == b.rho_star_left());
+        also(a, b);
+        for (int k = 0; k <= 2000; ++k) {
+            const double xi = -30.0 + 60.0 * k / 2000.0;
+            if (xi == a.star().u) continue;  // on the contact each side returns its own star density
+            CHECK(same(a.sample(xi), mirrored(b.sample(-xi))));
+        }
+    }
 }
 
 }  // namespace rsph::test

@@ -162,23 +162,11 @@ TEST_CASE("exact: pure contact and uniform state are reproduced bitwise") {
     for (double xi : {-5.0, -0.5, 0.0, 0.3, 0.5, 5.0}) CHECK(same(uniform.sample(xi), L));
 }
 
-// Bitwise only without FP contraction (-ffp-contract=off on FMA targets; see primitive.hpp).
 TEST_CASE("exact: mirror symmetry (L, R) <-> (R', L') is bitwise") {
-    for (const auto& c : rsph::test::riemann_problems()) {
-        CAPTURE(c.name);
-        const ExactSolution a(c.L, c.R, gamma_);
-        const ExactSolution b(mirrored(c.R), mirrored(c.L), gamma_);
-        CHECK(a.star().p == b.star().p);
-        CHECK(a.star().u == -b.star().u);
+    const auto vacuum = [](const ExactSolution& a, const ExactSolution& b) {
         CHECK(a.vacuum() == b.vacuum());
-        CHECK(a.rho_star_left() == b.rho_star_right());
-        CHECK(a.rho_star_right() == b.rho_star_left());
-        for (int k = 0; k <= 2000; ++k) {
-            const double xi = -30.0 + 60.0 * k / 2000.0;
-            if (xi == a.star().u) continue;  // on the contact each side returns its own star density
-            CHECK(same(a.sample(xi), mirrored(b.sample(-xi))));
-        }
-    }
+    };
+    rsph::test::check_mirror_symmetry<ExactSolution>(rsph::test::riemann_problems(), gamma_, vacuum);
 }
 
 TEST_CASE("exact: Galilean invariance") {

@@ -102,24 +102,12 @@ TEST_CASE("hllc: positivity in strong rarefactions (Toro test 2, vacuum generati
     }
 }
 
-// Bitwise only without FP contraction (-ffp-contract=off on FMA targets; see primitive.hpp).
 TEST_CASE("hllc: mirror symmetry (L, R) <-> (R', L') is bitwise") {
-    for (const auto& c : rsph::test::riemann_problems()) {
-        CAPTURE(c.name);
-        const HllcSolution a(c.L, c.R, gamma_);
-        const HllcSolution b(mirrored(c.R), mirrored(c.L), gamma_);
-        CHECK(a.star().p == b.star().p);
-        CHECK(a.star().u == -b.star().u);
+    const auto wave_speeds = [](const HllcSolution& a, const HllcSolution& b) {
         CHECK(a.S_L() == -b.S_R());
         CHECK(a.S_R() == -b.S_L());
-        CHECK(a.rho_star_left() == b.rho_star_right());
-        CHECK(a.rho_star_right() == b.rho_star_left());
-        for (int k = 0; k <= 2000; ++k) {
-            const double xi = -30.0 + 60.0 * k / 2000.0;
-            if (xi == a.S_M()) continue;  // on the contact each side returns its own star density
-            CHECK(same(a.sample(xi), mirrored(b.sample(-xi))));
-        }
-    }
+    };
+    rsph::test::check_mirror_symmetry<HllcSolution>(rsph::test::riemann_problems(), gamma_, wave_speeds);
 }
 
 TEST_CASE("hllc: Galilean invariance") {
