@@ -3,9 +3,13 @@
 
 usage: free_jet_status.py OUT_DIR [T_END]   (T_END: default, each run's own t_end)
 One line per run: done (steps, wall time summed over its sittings), in progress (time, step and
-wall time of its last checkpoint, and an ETA from its own pace so far), or not started. Reads
-only summary.json and the JSON header of checkpoint.bin, so it is cheap while the runs go on.
+wall time of its last checkpoint, and an ETA from its own pace so far), or not started. Then
+the jet-front distances [m] the runs have reached so far, one row per output time (from each
+run's jet_front.csv, which grows as a run goes), so that the orderings can be watched while the
+comparison is under way. Reads only summary.json, jet_front.csv and the JSON header of
+checkpoint.bin, so it is cheap while the runs go on.
 """
+import csv
 import json
 import os
 import struct
@@ -47,6 +51,26 @@ def main():
                   f"ETA ~{eta / 3600:.1f} h at its pace so far")
         else:
             print(f"{run:9s} not started")
+    print_fronts(out)
+
+
+def print_fronts(out):
+    fronts = {}  # run -> {time: front}
+    for run in RUNS:
+        path = os.path.join(out, run, "jet_front.csv")
+        if os.path.exists(path):
+            with open(path) as f:
+                fronts[run] = {float(r["time"]): float(r["jet_front"]) for r in csv.DictReader(f)}
+    times = sorted({t for rows in fronts.values() for t in rows if t > 0})
+    if not times:
+        return
+    runs = [r for r in RUNS if r in fronts]
+    print("\njet front so far [m]:")
+    print("| t [s] | " + " | ".join(runs) + " |")
+    print("|---" * (len(runs) + 1) + "|")
+    for t in times:
+        cells = [f"{fronts[r][t]:.1f}" if t in fronts[r] else "-" for r in runs]
+        print(f"| {t:g} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

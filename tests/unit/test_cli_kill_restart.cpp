@@ -87,5 +87,7 @@ TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart complet
     const std::string done = comparison_status(dir);
     CAPTURE(done);
     CHECK(done.find("rsph      done: t = 0.05 s") != std::string::npos);
+    CHECK(done.find("| t [s] | rsph |") != std::string::npos);  // the fronts so far, one row per output time
+    CHECK(done.find("| 0.05 | ") != std::string::npos);
     fs::remove_all(dir);
 }
