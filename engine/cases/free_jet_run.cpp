@@ -114,11 +114,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     ctx.boundaries_move_particles = false;
 
     std::optional<io::RunOutput> out;
-    if (opt.out) {
-        std::filesystem::create_directories(*opt.out);
-        out.emplace(*opt.out);
-        out->restore(restored_outputs);
-    }
+    if (opt.out) out.emplace(io::open_run_output(*opt.out, restored_outputs, opt.restart.has_value()));
     const std::string scheme_name(to_string(ctx.scheme.kind));
     auto on_output = [&](Context& c) {
         const JetFrontSample f{c.time, jet_front_distance(c.parts), res.setup.head_speed_estimate() * c.time,

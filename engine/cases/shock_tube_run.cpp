@@ -55,11 +55,7 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
         restored_outputs = meta.at("outputs");
     }
     std::optional<io::RunOutput> out;
-    if (opt.out) {
-        std::filesystem::create_directories(*opt.out);
-        out.emplace(*opt.out);
-        out->restore(restored_outputs);
-    }
+    if (opt.out) out.emplace(io::open_run_output(*opt.out, restored_outputs, opt.restart.has_value()));
     const std::string scheme_name(to_string(ctx.scheme.kind));
     auto on_output = [&](Context& c) {
         if (out) out->write_snapshot(io::to_snapshot(c.parts, c.time, c.box, scheme_name));

@@ -1,8 +1,10 @@
 #include "io/run_output.hpp"
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace rsph::io {
 
@@ -35,6 +37,47 @@ std::string RunOutput::write_snapshot(const SnapshotData& s) {
     entries_.push_back({name, s.time, s.size(), s.dimension, !s.origin.empty()});
     write_xdmf(dir_ / "snapshots.xmf", entries_);
     return name;
+}
+
+namespace {
+
+// snapshot_NNNN.h5 (or its temporary snapshot_NNNN.h5.tmp): NNNN, else -1.
+long snapshot_index(const std::string& name) {
+    std::string_view n = name;
+    if (n.ends_with(".tmp")) n.remove_suffix(4);
+    if (!n.starts_with("snapshot_") || !n.ends_with(".h5")) return -1;
+    n = n.substr(9, n.size() - 12);
+    if (n.empty()) return -1;
+    long index = 0;
+    for (const char ch : n) {
+        if (ch < '0' || ch > '9') return -1;
+        index = 10 * index + (ch - '0');
+    }
+    return index;
+}
+
+}  // namespace
+
+RunOutput open_run_output(const std::filesystem::path& dir, const nlohmann::json& restored_outputs, bool continuing) {
+    namespace fs = std::filesystem;
+    fs::create_directories(dir);
+    static constexpr std::array<std::string_view, 5> run_files{"snapshots.xmf", "summary.json", "checkpoint.bin",
+                                                               "jet_front.csv", "exact.csv"};
+    const long kept = static_cast<long>(restored_outputs.size());
+    std::vector<fs::path> stale;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        if (!entry.is_regular_file()) continue;
+        const std::string name = entry.path().filename().string();
+        const long index = snapshot_index(name);
+        bool remove = index >= kept;
+        if (!continuing)
+            for (const auto f : run_files) remove = remove || name == f || name == std::string(f) + ".tmp";
+        if (remove) stale.push_back(entry.path());
+    }
+    for (const auto& f : stale) fs::remove(f);
+    RunOutput out(dir);
+    out.restore(restored_outputs);
+    return out;
 }
 
 }  // namespace rsph::io

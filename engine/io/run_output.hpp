@@ -41,4 +41,12 @@ private:
     std::vector<XdmfEntry> entries_;
 };
 
+// The output folder of a run, created if need be, holding only this run's files: a snapshot that
+// is not in `restored_outputs` (the series a checkpoint recorded; empty for a fresh run) is
+// removed, so the folder never mixes two runs' snapshots (the last snapshot is always the final
+// state). A fresh run (continuing = false) also removes the previous run's snapshots.xmf,
+// summary.json, checkpoint.bin, jet_front.csv and exact.csv; a continued one keeps them until it
+// rewrites them. Files that rsph does not write are left alone.
+RunOutput open_run_output(const std::filesystem::path& dir, const nlohmann::json& restored_outputs, bool continuing);
+
 }  // namespace rsph::io

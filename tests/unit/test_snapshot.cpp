@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "io/run_output.hpp"
 #include "io/snapshot.hpp"
 #include "io/xdmf.hpp"
 
@@ -354,4 +355,49 @@ TEST_CASE("XDMF write is atomic") {
     write_xdmf(xmf, {{"a.h5", 1.0, 2, 1, false}, {"b.h5", 2.0, 3, 1, false}});
     CHECK(entries_of(dir.path) == std::vector<std::string>{"snapshots.xmf"});
     CHECK(slurp(xmf).find("b.h5:/PartType0/Masses") != std::string::npos);
+}
+
+TEST_CASE("a run's output folder holds only that run's files") {
+    TempDir t;
+    const auto touch = [&](const std::string& name) { std::ofstream(t.path / name) << "old"; };
+    const std::vector<std::string> previous{"snapshot_0000.h5", "snapshot_0001.h5", "snapshot_0002.h5",
+                                            "snapshot_0010.h5", "snapshot_0003.h5.tmp", "snapshots.xmf",
+                                            "summary.json",     "checkpoint.bin",   "jet_front.csv",
+                                            "exact.csv",        "summary.json.tmp"};
+    const std::vector<std::string> foreign{"notes.txt", "snapshot_final.h5", "snapshot_0001.h5.bak", "my_exact.csv"};
+    const auto names = [&] {
+        std::vector<std::string> v;
+        for (const auto& e : fs::directory_iterator(t.path)) v.push_back(e.path().filename().string());
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    const auto sorted = [](std::vector<std::string> v) {
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    SUBCASE("a fresh run removes the previous run's files, no one else's") {
+        for (const auto& f : previous) touch(f);
+        for (const auto& f : foreign) touch(f);
+        const RunOutput out = open_run_output(t.path, nlohmann::json::array(), false);
+        CHECK(out.entries().empty());
+        CHECK(names() == sorted(foreign));
+    }
+    SUBCASE("a continued run keeps its checkpoint's series and drops the snapshots after it") {
+        for (const auto& f : previous) touch(f);
+        for (const auto& f : foreign) touch(f);
+        nlohmann::json series = nlohmann::json::array();
+        series.push_back({"snapshot_0000.h5", 0.0, 10, 1, false});
+        series.push_back({"snapshot_0001.h5", 0.1, 10, 1, false});
+        const RunOutput out = open_run_output(t.path, series, true);
+        CHECK(out.entries().size() == 2);
+        std::vector<std::string> kept = foreign;
+        for (const char* f : {"snapshot_0000.h5", "snapshot_0001.h5", "snapshots.xmf", "summary.json", "checkpoint.bin",
+                              "jet_front.csv", "exact.csv", "summary.json.tmp"})
+            kept.push_back(f);
+        CHECK(names() == sorted(kept));
+    }
+    SUBCASE("a folder that does not exist yet is created") {
+        const RunOutput out = open_run_output(t.path / "a" / "b", nlohmann::json::array(), false);
+        CHECK(fs::is_directory(t.path / "a" / "b"));
+    }
 }
