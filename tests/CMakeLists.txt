@@ -13,13 +13,21 @@ target_link_libraries(rsph_validation_tests PRIVATE rsph_engine doctest::doctest
 target_compile_definitions(rsph_validation_tests PRIVATE RSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME validation COMMAND rsph_validation_tests)
 
-# The README's convergence table states what cases/convergence.sh's `rsph converge` gives (the
-# Table 1 tables are checked by the validation test that runs those cases).
+# The README's convergence tables state what the runs give: the command of cases/convergence.sh,
+# and RSPH's L1 split by waves (cases/error_regions.py) over runs at the same five masses. (The
+# Table 1 tables are checked by the validation test that runs those cases.)
 add_test(NAME convergence_run COMMAND rsph converge ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --mass 0.006
          --levels 5 --schemes rsph,sph,gsph,gsph-roe,gsph2 --set h_factor=1.1 --out ${CMAKE_CURRENT_BINARY_DIR}/convergence)
+set(RSPH_REGION_RUNS)
+foreach(mass 0.006 0.003 0.0015 0.00075 0.000375)
+  add_test(NAME convergence_run_m${mass} COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --quiet
+           --set mass=${mass} --set h_factor=1.1 --out ${CMAKE_CURRENT_BINARY_DIR}/convergence/m${mass})
+  set_tests_properties(convergence_run_m${mass} PROPERTIES FIXTURES_SETUP convergence)
+  list(APPEND RSPH_REGION_RUNS ${CMAKE_CURRENT_BINARY_DIR}/convergence/m${mass})
+endforeach()
 set_tests_properties(convergence_run PROPERTIES FIXTURES_SETUP convergence)
 add_test(NAME readme_convergence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_convergence.py
-         ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_BINARY_DIR}/convergence/convergence.csv)
+         ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_BINARY_DIR}/convergence/convergence.csv ${RSPH_REGION_RUNS})
 set_tests_properties(readme_convergence PROPERTIES FIXTURES_REQUIRED convergence)
 # The real clients open a run: yt's GADGET-HDF5 reader and ParaView's XDMF readers. Skipped
 # (exit 77) where python3-yt / paraview are not installed.
