@@ -13,6 +13,7 @@
 #include "graph/step_context.hpp"
 #include "graph/step_graph.hpp"
 #include "riemann/exact.hpp"
+#include "readme.hpp"
 #include "run_case.hpp"
 
 using rsph::test::run_case;
@@ -257,6 +258,15 @@ TEST_CASE("Test 1: RSPH resolves the shock more sharply than GSPH order 1 and SP
     CHECK(w_rsph < w_sph);
     CHECK(c_rsph < 0.5 * c_sph);
     CHECK(c_rsph < 0.02);  // measured 0.016; GSPH order 1: 0.012 (README)
+    // ... and the README states these numbers as measured here
+    using rsph::test::decimals;
+    const std::string widths = "shock 10-90 % density rise: RSPH " + decimals(1, w_rsph) + " pre-shock spacings, GSPH order 1 " +
+                               decimals(1, w_gsph) + ", SPH " + decimals(1, w_sph) + ";";
+    const std::string wiggles = "max |p - p*|/p* within 0.03 of it: RSPH " + decimals(3, c_rsph) + ", GSPH " +
+                                decimals(3, c_gsph) + ",";
+    CHECK_MESSAGE(rsph::test::readme_says(widths), "README.md should say: " << widths);
+    CHECK_MESSAGE(rsph::test::readme_says(wiggles), "README.md should say: " << wiggles);
+    CHECK_MESSAGE(rsph::test::readme_says("  SPH " + decimals(3, c_sph) + "."), "README.md: SPH's wiggle " << c_sph);
 }
 
 TEST_CASE("the h-rho iteration converges for every particle and step, also where the truncated kernel jumps") {

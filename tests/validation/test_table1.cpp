@@ -6,12 +6,11 @@
 #include <doctest/doctest.h>
 
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "readme.hpp"
 #include "run_case.hpp"
 
 namespace {
@@ -38,43 +37,6 @@ const std::map<int, std::map<std::string, double>> bound = {
     {6, {{"rsph", 0.0653}, {"sph", 0.111}, {"gsph", 0.0995}, {"gsph2", 0.0657}}},
 };
 
-// The cells of the first Markdown table after the line `heading` of README.md, row by row
-// (the header and the |---| line skipped).
-std::vector<std::vector<std::string>> readme_table(const std::string& heading) {
-    std::ifstream in(std::string(RSPH_SOURCE_DIR) + "/README.md");
-    REQUIRE_MESSAGE(in, "README.md not found");
-    std::string line;
-    while (std::getline(in, line) && line != heading) {
-    }
-    REQUIRE_MESSAGE(line == heading, "README.md has no line " << heading);
-    std::vector<std::vector<std::string>> rows;
-    bool in_table = false;
-    while (std::getline(in, line)) {
-        if (line.rfind("|", 0) != 0) {
-            if (in_table) break;
-            continue;
-        }
-        in_table = true;
-        std::vector<std::string> cells;
-        std::stringstream ss(line.substr(1));
-        for (std::string cell; std::getline(ss, cell, '|');) {
-            const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
-            cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-        }
-        rows.push_back(cells);
-    }
-    REQUIRE_MESSAGE(rows.size() > 2, "README.md: no table after " << heading);
-    rows.erase(rows.begin(), rows.begin() + 2);
-    return rows;
-}
-
-// As the README's scripts print them (Python's '%.5f', the same correctly rounded digits).
-std::string five_decimals(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.5f", x);
-    return buf;
-}
-
 }  // namespace
 
 TEST_CASE("Table 1: all six shock tubes, every scheme, L1(rho) against the exact solution") {
@@ -96,7 +58,7 @@ TEST_CASE("Table 1: all six shock tubes, every scheme, L1(rho) against the exact
     }
 
     {  // README: L1(rho) of all six tests (cases/table1_all.sh)
-        const auto rows = readme_table("### All six tests of Table 1 (Figs. 7-11)");
+        const auto rows = rsph::test::readme_table("### All six tests of Table 1 (Figs. 7-11)");
         REQUIRE(rows.size() == 6);
         for (int test = 1; test <= 6; ++test) {
             const auto& row = rows[static_cast<std::size_t>(test - 1)];
@@ -106,12 +68,12 @@ TEST_CASE("Table 1: all six shock tubes, every scheme, L1(rho) against the exact
                 const std::string variant = variants[k].name;
                 CAPTURE(test);
                 CAPTURE(variant);
-                CHECK(row[k + 1] == five_decimals(results[test][variant].l1.rho));
+                CHECK(row[k + 1] == rsph::test::decimals(5, results[test][variant].l1.rho));
             }
         }
     }
     {  // README: Test 1's L1 of every field and its steps (cases/test1_comparison.sh)
-        const auto rows = readme_table("### Test 1 (Figs. 2-4)");
+        const auto rows = rsph::test::readme_table("### Test 1 (Figs. 2-4)");
         const std::map<std::string, std::string> variant_of = {
             {"RSPH", "rsph"}, {"GSPH (order 1, HLLC)", "gsph"}, {"SPH (alpha=1, beta=2)", "sph"}};
         REQUIRE(rows.size() == variant_of.size());
@@ -120,10 +82,10 @@ TEST_CASE("Table 1: all six shock tubes, every scheme, L1(rho) against the exact
             REQUIRE(variant_of.count(row[0]) == 1);
             REQUIRE(row.size() == 7);
             const auto& r = results[1][variant_of.at(row[0])];
-            CHECK(row[1] == five_decimals(r.l1.rho));
-            CHECK(row[2] == five_decimals(r.l1.v));
-            CHECK(row[3] == five_decimals(r.l1.p));
-            CHECK(row[4] == five_decimals(r.l1.e));
+            CHECK(row[1] == rsph::test::decimals(5, r.l1.rho));
+            CHECK(row[2] == rsph::test::decimals(5, r.l1.v));
+            CHECK(row[3] == rsph::test::decimals(5, r.l1.p));
+            CHECK(row[4] == rsph::test::decimals(5, r.l1.e));
             CHECK(row[5] == std::to_string(r.steps));
         }
     }
