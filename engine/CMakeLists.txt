@@ -5,6 +5,7 @@ add_library(rsph_engine STATIC
   io/snapshot.cpp
   io/xdmf.cpp
   io/run_output.cpp
+  io/build_id.cpp
   cases/scheme_keys.cpp
   cases/shock_tube.cpp
   cases/shock_tube_case.cpp

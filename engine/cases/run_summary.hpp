@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "graph/step_context.hpp"
+#include "io/build_id.hpp"
 #include "io/params.hpp"
 
 namespace rsph {
@@ -29,6 +30,7 @@ inline nlohmann::json run_summary(const io::Params& params, const io::Schema& sc
     j["time"] = r.time;
     j["wall_seconds"] = r.wall_seconds;
     j["threads"] = r.threads;
+    j["build_id"] = io::build_id();
     if (r.timers) {
         nlohmann::json stages;
         for (int s = 0; s < static_cast<int>(Stage::count); ++s)

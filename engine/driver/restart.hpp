@@ -3,12 +3,17 @@
 // all cases continue a run the same way: the state right after the step that reached the
 // checkpoint time (time, step, and dt, which the density stage's h extrapolation reads), the
 // resolved keys and the output list. A continued run then repeats the uninterrupted one bit for
-// bit; only t_end may differ. Each case adds its own counters to the same header.
+// bit; only t_end may differ. Each case adds its own counters to the same header. The header also
+// names the build that wrote it: continued on another build, the run goes on but says that its
+// continuation is not bitwise that of the uninterrupted run.
 #include <cstdint>
 #include <filesystem>
+#include <iostream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "io/build_id.hpp"
 #include "io/checkpoint.hpp"
 #include "io/params.hpp"
 #include "io/run_output.hpp"
@@ -24,6 +29,7 @@ nlohmann::json checkpoint_header(const Context& c, const io::Params& params, con
     meta["dt"] = c.dt;
     meta["parameters"] = params.to_json(schema);
     meta["outputs"] = out.entries_json();
+    meta["build_id"] = io::build_id();
     return meta;
 }
 
@@ -37,6 +43,11 @@ nlohmann::json restore_checkpoint(Context& ctx, const std::filesystem::path& dir
     ctx.time = meta.at("time").get<double>();
     ctx.step = meta.at("step").get<std::uint64_t>();
     ctx.dt = meta.at("dt").get<double>();
+    const std::string written_by = meta.value("build_id", std::string("unknown"));
+    if (written_by != io::build_id())
+        std::cerr << "rsph: note: " << (dir / "checkpoint.bin").string() << " was written by build " << written_by
+                  << ", this is build " << io::build_id()
+                  << ": the run continues, but is bitwise an uninterrupted run only on the build that wrote it\n";
     return meta;
 }
 

@@ -67,6 +67,7 @@ TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart complet
     std::ifstream sj(dir / "rsph" / "summary.json");
     const auto j = nlohmann::json::parse(sj);
     CHECK(j.at("status") == "ok");
+    CHECK(j.at("build_id").get<std::string>().find_first_not_of("0123456789abcdef") == std::string::npos);  // rsph's build
     CHECK(j.at("time").get<double>() == doctest::Approx(0.05));
     CHECK(j.at("steps").get<int>() > 0);
     CHECK(j.at("particle_updates_per_second").get<double>() > 0.0);

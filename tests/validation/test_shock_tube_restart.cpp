@@ -1,12 +1,17 @@
 // A shock tube continued from its checkpoint (rsph run --restart) is bitwise the run that never
 // stopped: particles, snapshot series, L1 errors and the conserved totals of t = 0; a changed key
-// other than t_end is refused.
+// other than t_end is refused. A checkpoint written by another build is continued with a note.
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
+#include "io/build_id.hpp"
 #include "io/params.hpp"
 #include "run_case.hpp"
 
@@ -51,4 +56,46 @@ TEST_CASE("shock tube: a run continued from its checkpoint is bitwise the uninte
                         rsph::io::ParamError);
         fs::remove_all(dir);
     }
+}
+
+TEST_CASE("shock tube: continuing another build's checkpoint says that it is not bitwise") {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("rsph_tube_build_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    auto params = [](const char* t_end) {
+        return rsph::test::case_params("shock_tube_test1.yaml", {"checkpoint.interval=0.05", t_end});
+    };
+    rsph::ShockTubeOptions first;
+    first.out = dir;
+    REQUIRE(rsph::run_shock_tube(params("t_end=0.05"), first).failure.empty());
+    rsph::ShockTubeOptions cont = first;
+    cont.restart = dir;
+    // stderr of a continuation
+    auto continued = [&] {
+        std::ostringstream err;
+        std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
+        const auto r = rsph::run_shock_tube(params("t_end=0.06"), cont);
+        std::cerr.rdbuf(old);
+        REQUIRE(r.failure.empty());
+        return err.str();
+    };
+    const fs::path ckpt = dir / "checkpoint.bin";
+    std::string bytes;
+    {
+        std::ifstream in(ckpt, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::string& id = rsph::io::build_id();
+    const auto at = bytes.find("\"build_id\":\"" + id + "\"");
+    REQUIRE(at != std::string::npos);  // the header names this build
+    CHECK(continued().find("was written by build") == std::string::npos);
+
+    // the same checkpoint as if another build had written it (an ID of the same length)
+    bytes.replace(bytes.find(id, at), id.size(), std::string(id.size(), id[0] == '0' ? '1' : '0'));
+    std::ofstream(ckpt, std::ios::binary | std::ios::trunc) << bytes;
+    const std::string note = continued();
+    CAPTURE(note);
+    CHECK(note.find("was written by build " + std::string(id.size(), id[0] == '0' ? '1' : '0')) != std::string::npos);
+    CHECK(note.find("this is build " + id) != std::string::npos);
+    fs::remove_all(dir);
 }
