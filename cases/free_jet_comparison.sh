@@ -8,13 +8,17 @@
 # Resumable: a run whose summary.json says it reached t_end is kept; one that left a checkpoint
 # (killed, or the session ended) is continued from it with --restart, bitwise as if it had never
 # stopped. RSPH_COMPARISON_ONLY="rsph gsph" limits the runs (the plot then waits for all five).
-# Each run appends its progress lines to OUT_DIR.<run>.log (`tail -f` it to follow a long run).
+# RSPH_COMPARISON_STAGES="1.5 3" takes every run to 1.5 s before any goes on to 3 s, so that the
+# first comparison time is complete hours earlier (a run continued from its checkpoint is bitwise
+# the straight one). RSPH_BINARY runs another build (a run continues bitwise only on its own).
+# Each run appends its progress lines to OUT_DIR.<run>.log (`tail -f` it to follow a long run);
+# cases/free_jet_status.py OUT_DIR tells where each stands.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tests/setup.sh"
 case="${1:-$root/cases/free_jet_small.yaml}"
 out="${2:-$root/out/free_jet_comparison}"
-rsph="$root/build/rsph"
+rsph="${RSPH_BINARY:-$root/build/rsph}"
 declare -A sets=([sph_a0.3]="--set scheme=sph --set sph.alpha=0.3 --set sph.beta=0.6"
                  [sph_a1]="--set scheme=sph --set sph.alpha=1 --set sph.beta=2"
                  [sph_a2]="--set scheme=sph --set sph.alpha=2 --set sph.beta=4"
@@ -22,20 +26,38 @@ declare -A sets=([sph_a0.3]="--set scheme=sph --set sph.alpha=0.3 --set sph.beta
                  [rsph]="--set scheme=rsph")
 order=(sph_a0.3 sph_a1 sph_a2 gsph rsph)
 t_end=$(awk -F: '/^t_end:/ {gsub(/ /, "", $2); print $2}' "$case")
-finished() {  # summary.json of a completed run
-  /usr/bin/python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if j["status"] == "ok" and abs(j["time"] - float(sys.argv[2])) < 1e-9 else 1)' "$1/summary.json" "$t_end" 2>/dev/null
+reached() {  # the run in $1 got to time $2: a completed run's summary.json, or its checkpoint
+  /usr/bin/python3 - "$1" "$2" <<'PY' 2>/dev/null
+import json, os, struct, sys
+d, t = sys.argv[1], float(sys.argv[2])
+try:
+    s = json.load(open(os.path.join(d, "summary.json")))
+    if s["status"] == "ok" and s["time"] >= t - 1e-9:
+        sys.exit(0)
+except (OSError, ValueError, KeyError):
+    pass
+try:
+    with open(os.path.join(d, "checkpoint.bin"), "rb") as f:
+        (n,) = struct.unpack("<Q", f.read(16)[8:16])
+        sys.exit(0 if json.loads(f.read(n))["time"] >= t - 1e-9 else 1)
+except (OSError, ValueError, KeyError, struct.error):
+    sys.exit(1)
+PY
 }
+finished() { reached "$1" "$t_end"; }
 start=$(date +%s)
 mkdir -p "$out"
-for v in ${RSPH_COMPARISON_ONLY:-${order[@]}}; do
-  if finished "$out/$v"; then echo "$v: done"; continue; fi
-  resume=()
-  if [ -f "$out/$v/checkpoint.bin" ]; then resume=(--restart "$out/$v"); echo "$v: continuing from its checkpoint"
-  else echo "$v: starting"; fi
-  echo "$v: progress (simulated time, step, particles, ETA) every 100 steps in $out.$v.log"
-  # shellcheck disable=SC2086
-  "$rsph" run "$case" --progress-every 100 --out "$out/$v" "${resume[@]}" ${sets[$v]} >> "$out.$v.log" 2>&1 ||
-    { tail -n 20 "$out.$v.log" >&2; exit 3; }
+for stage in ${RSPH_COMPARISON_STAGES:-$t_end}; do
+  for v in ${RSPH_COMPARISON_ONLY:-${order[@]}}; do
+    if reached "$out/$v" "$stage"; then echo "$v: at t = $stage s"; continue; fi
+    resume=()
+    if [ -f "$out/$v/checkpoint.bin" ]; then resume=(--restart "$out/$v"); echo "$v: continuing from its checkpoint to t = $stage s"
+    else echo "$v: starting, to t = $stage s"; fi
+    echo "$v: progress (simulated time, step, particles, ETA) every 100 steps in $out.$v.log"
+    # shellcheck disable=SC2086
+    "$rsph" run "$case" --progress-every 100 --out "$out/$v" "${resume[@]}" ${sets[$v]} --set t_end="$stage" \
+      >> "$out.$v.log" 2>&1 || { tail -n 20 "$out.$v.log" >&2; exit 3; }
+  done
 done
 echo "wall time: $(( $(date +%s) - start )) s (this invocation)"
 for v in "${order[@]}"; do finished "$out/$v" || { echo "not all runs are complete: no table yet"; exit 0; }; done

@@ -30,6 +30,9 @@ nlohmann::json checkpoint_header(const Context& c, const io::Params& params, con
     meta["parameters"] = params.to_json(schema);
     meta["outputs"] = out.entries_json();
     meta["build_id"] = io::build_id();
+    // the stage times and counters so far, so that a continued run's summary covers the whole run
+    meta["timers"] = {{"seconds", c.timers.seconds}, {"calls", c.timers.calls},
+                      {"neighbour_rebuilds", c.timers.neighbour_rebuilds}};
     return meta;
 }
 
@@ -43,6 +46,12 @@ nlohmann::json restore_checkpoint(Context& ctx, const std::filesystem::path& dir
     ctx.time = meta.at("time").get<double>();
     ctx.step = meta.at("step").get<std::uint64_t>();
     ctx.dt = meta.at("dt").get<double>();
+    if (meta.contains("timers")) {  // (older checkpoints: the continued run's times only)
+        const auto& t = meta.at("timers");
+        ctx.timers.seconds = t.at("seconds").get<decltype(ctx.timers.seconds)>();
+        ctx.timers.calls = t.at("calls").get<decltype(ctx.timers.calls)>();
+        ctx.timers.neighbour_rebuilds = t.at("neighbour_rebuilds").get<std::uint64_t>();
+    }
     const std::string written_by = meta.value("build_id", std::string("unknown"));
     if (written_by != io::build_id())
         std::cerr << "rsph: note: " << (dir / "checkpoint.bin").string() << " was written by build " << written_by

@@ -1,6 +1,7 @@
 // A shock tube continued from its checkpoint (rsph run --restart) is bitwise the run that never
-// stopped: particles, snapshot series, L1 errors and the conserved totals of t = 0; a changed key
-// other than t_end is refused. A checkpoint written by another build is continued with a note.
+// stopped: particles, snapshot series, L1 errors, the conserved totals of t = 0 and the stage
+// counters of the whole run; a changed key other than t_end is refused. A checkpoint written by
+// another build is continued with a note.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -49,6 +50,12 @@ TEST_CASE("shock tube: a run continued from its checkpoint is bitwise the uninte
         CHECK(a.l1.rho == b.l1.rho);
         CHECK(a.start.energy == b.start.energy);
         CHECK(a.end.energy == b.end.energy);
+        // the counters cover the whole run: one pair-force stage per step, and the rebuilds of
+        // both sittings (plus the one a continued run starts with)
+        const auto forces = static_cast<int>(rsph::Stage::pair_forces);
+        CHECK(a.timers.calls[forces] == b.timers.calls[forces]);
+        CHECK(a.timers.neighbour_rebuilds >= b.timers.neighbour_rebuilds);
+        CHECK(a.timers.neighbour_rebuilds <= b.timers.neighbour_rebuilds + 1);
         CHECK(fs::exists(dir / "continued" / "snapshot_0008.h5"));  // the series goes on: 0, 0.025, ..., 0.2
         CHECK_THROWS_AS(rsph::run_shock_tube(case_params("shock_tube_test1.yaml", {scheme, "checkpoint.interval=0.05",
                                                                                    "output.interval=0.025", "t_end=0.3", "cfl=0.2"}),
