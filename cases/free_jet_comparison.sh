@@ -45,6 +45,15 @@ except (OSError, ValueError, KeyError, struct.error):
 PY
 }
 finished() { reached "$1" "$t_end"; }
+# A stage ends a run early, which lands a step on the stage time: only at a checkpoint time does a
+# continued run then repeat the straight one bit for bit.
+interval=$(awk -F: '/^checkpoint.interval:/ {gsub(/ /, "", $2); print $2}' "$case")
+for stage in ${RSPH_COMPARISON_STAGES:-}; do
+  /usr/bin/python3 -c 'import sys; s, i, t = map(float, sys.argv[1:]); k = round(s / i)
+sys.exit(0 if 0 < s <= t and abs(k * i - s) <= 1e-9 * s else 1)' "$stage" "${interval:-0}" "$t_end" 2>/dev/null ||
+    { echo "free_jet_comparison.sh: RSPH_COMPARISON_STAGES: $stage is not a multiple of checkpoint.interval" \
+           "(${interval:-not set}) of $case up to t_end $t_end" >&2; exit 2; }
+done
 start=$(date +%s)
 mkdir -p "$out"
 for stage in ${RSPH_COMPARISON_STAGES:-$t_end}; do
