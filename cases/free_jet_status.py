@@ -1,17 +1,19 @@
 #!/usr/bin/python3
 """Where a free-jet comparison stands (cases/free_jet_comparison.sh writes OUT_DIR/<run>/).
 
-usage: free_jet_status.py OUT_DIR [T_END]   (T_END: default, each run's own t_end)
+usage: free_jet_status.py OUT_DIR [T_END]   (T_END: default, the latest t_end of any run, the
+                                             comparison's end even while it goes in stages)
 One line per run: done (steps, wall time summed over its sittings), in progress (time, step and
-wall time of its last checkpoint, and an ETA from its own pace so far), or not started. Then
-the jet-front distances [m] the runs have reached so far, one row per output time (from each
-run's jet_front.csv, which grows as a run goes), so that the orderings can be watched while the
-comparison is under way. Reads only summary.json, jet_front.csv and the JSON header of
+wall time of its last checkpoint, and an ETA from its own pace so far), started (no checkpoint
+yet), or not started. Then the jet-front distances [m] the runs have reached so far, one row per
+output time (from each run's jet_front.csv, which grows as a run goes), so that the orderings can
+be watched while the comparison is under way. Reads only summary.json, jet_front.csv and the JSON header of
 checkpoint.bin, so it is cheap while the runs go on.
 """
 import csv
 import json
 import os
+import signal
 import struct
 import sys
 
@@ -25,11 +27,27 @@ def checkpoint_header(path):
         return json.loads(f.read(length))
 
 
+def run_parameters(d):
+    """The resolved keys of the run in d (summary.json, else its checkpoint), or None."""
+    try:
+        with open(os.path.join(d, "summary.json")) as f:
+            return json.load(f)["parameters"]
+    except (OSError, ValueError, KeyError):
+        pass
+    try:
+        return checkpoint_header(os.path.join(d, "checkpoint.bin"))["parameters"]
+    except (OSError, ValueError, KeyError, struct.error):
+        return None
+
+
 def main():
     if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
     out = sys.argv[1]
     t_arg = float(sys.argv[2]) if len(sys.argv) == 3 else None
+    if t_arg is None:  # a staged run's own t_end is its current stage
+        ends = [p["t_end"] for p in (run_parameters(os.path.join(out, run)) for run in RUNS) if p]
+        t_arg = max(ends) if ends else None
     for run in RUNS:
         d = os.path.join(out, run)
         summary = os.path.join(d, "summary.json")
@@ -49,6 +67,8 @@ def main():
             eta = wall / t * (t_end - t) if t > 0 else float("nan")
             print(f"{run:9s} at t = {t:.3g} s (checkpoint), step {m['step']}, {wall:,.0f} s of wall time; "
                   f"ETA ~{eta / 3600:.1f} h at its pace so far")
+        elif os.path.isdir(d):
+            print(f"{run:9s} started, no checkpoint yet")
         else:
             print(f"{run:9s} not started")
     print_fronts(out)
@@ -74,4 +94,5 @@ def print_fronts(out):
 
 
 if __name__ == "__main__":
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # quiet when piped into head
     main()
