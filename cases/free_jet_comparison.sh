@@ -27,9 +27,11 @@ declare -A sets=([sph_a0.3]="--set scheme=sph --set sph.alpha=0.3 --set sph.beta
 order=(sph_a0.3 sph_a1 sph_a2 gsph rsph)
 t_end=$(awk -F: '/^t_end:/ {gsub(/ /, "", $2); print $2}' "$case")
 reached() {  # the run in $1 got to time $2: a completed run's summary.json, or its checkpoint
-  /usr/bin/python3 - "$1" "$2" <<'PY' 2>/dev/null
-import json, os, struct, sys
-d, t = sys.argv[1], float(sys.argv[2])
+  /usr/bin/python3 - "$root/cases" "$1" "$2" <<'PY' 2>/dev/null
+import json, os, sys
+sys.path.insert(0, sys.argv[1])
+from free_jet_status import checkpoint_header
+d, t = sys.argv[2], float(sys.argv[3])
 try:
     s = json.load(open(os.path.join(d, "summary.json")))
     if s["status"] == "ok" and s["time"] >= t - 1e-9:
@@ -37,10 +39,8 @@ try:
 except (OSError, ValueError, KeyError):
     pass
 try:
-    with open(os.path.join(d, "checkpoint.bin"), "rb") as f:
-        (n,) = struct.unpack("<Q", f.read(16)[8:16])
-        sys.exit(0 if json.loads(f.read(n))["time"] >= t - 1e-9 else 1)
-except (OSError, ValueError, KeyError, struct.error):
+    sys.exit(0 if checkpoint_header(os.path.join(d, "checkpoint.bin"))["time"] >= t - 1e-9 else 1)
+except Exception:
     sys.exit(1)
 PY
 }

@@ -7,8 +7,8 @@ One line per run: done (steps, wall time summed over its sittings), in progress 
 wall time of its last checkpoint, and an ETA from its own pace so far), started (no checkpoint
 yet), or not started. Then the jet-front distances [m] the runs have reached so far, one row per
 output time (from each run's jet_front.csv, which grows as a run goes), so that the orderings can
-be watched while the comparison is under way. Reads only summary.json, jet_front.csv and the JSON header of
-checkpoint.bin, so it is cheap while the runs go on.
+be watched while the comparison is under way. Reads only summary.json, jet_front.csv and the JSON
+header of checkpoint.bin, so it is cheap while the runs go on.
 """
 import csv
 import json
