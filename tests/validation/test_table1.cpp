@@ -5,7 +5,6 @@
 // six tests) must state what the runs give, to the digits they print.
 #include <doctest/doctest.h>
 
-#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
