@@ -3,8 +3,9 @@
 // - velocity inlet: a reservoir particle that has crossed z = 0 becomes fluid, and a new one is
 //   added `layers` spacings below it in the same column, so the reservoir stays full and the
 //   inflow is rho_j v_j per column cross-section (the nozzle's columns cover pi r^2);
-// - no-slip adiabatic wall: the wall ghosts are at rest with the ambient state; a fluid particle
-//   that reaches z < 0 is reflected (position and normal velocity), so none crosses the wall;
+// - no-slip adiabatic wall: the wall ghosts stay put and mirror the state of the fluid next to
+//   them (boundary/wall_states.hpp); a fluid particle that reaches z < 0 is reflected (position
+//   and normal velocity), so none crosses the wall;
 // - pressure outlets: the ghosts beyond the other faces hold the ambient state at rest, and fluid
 //   that leaves the box is removed, in one compaction pass per step.
 // New ids continue from `next_id` in index order, so they are unique and stable and do not

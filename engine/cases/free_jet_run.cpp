@@ -22,7 +22,8 @@ namespace {
 
 // The summation density of a lattice differs from m/dx^3 by the kernel's lattice bias (2e-3 at
 // h_factor 0.9 in 3D). Ghosts and inflow carry the density the sum gives, and every particle's e is
-// set so that its pressure is exactly the prescribed one: a box at rest then stays at rest.
+// set so that its pressure is exactly the prescribed one: a box at rest then stays at rest. Wall
+// ghosts then mirror the balanced fluid.
 void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
     ctx.prepare();
     auto& p = ctx.parts;
@@ -45,6 +46,7 @@ void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
         p.e[i] = ctx.eos.internal_energy(p.rho[i], p.p[i]);
         p.c[i] = ctx.eos.sound_speed(p.rho[i], p.p[i]);
     }
+    ctx.stage_wall_states();  // mirror the balanced fluid (prepare() mirrored it before the balance)
 }
 
 nlohmann::json summary(const io::Params& params, const FreeJetResult& r, const FreeJetOptions& opt) {
@@ -79,6 +81,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     Context ctx;
     configure_step(ctx, params);
     ctx.body_acceleration = Vec<3>(0.0, 0.0, -res.setup.gravity);
+    ctx.walls = true;
     JetBoundaries bc;
     bc.next_id = make_free_jet(res.setup, Context::kernel::support_factor, ctx.parts, ctx.box);
     bc.box = ctx.box;

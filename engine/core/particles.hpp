@@ -11,9 +11,11 @@
 namespace rsph {
 
 // Fluid particles evolve. Boundary and inlet particles carry a prescribed state (far-field tube
-// ends, wall and outlet ghosts; the inlet's reservoir) and only move with their own velocity; an
-// inlet particle becomes fluid when it crosses into the domain (boundary/jet_boundaries.hpp).
-enum class ParticleKind : std::uint8_t { fluid = 0, boundary = 1, inlet = 2 };
+// ends, outlet ghosts; the inlet's reservoir) and only move with their own velocity; an inlet
+// particle becomes fluid when it crosses into the domain (boundary/jet_boundaries.hpp). Wall
+// ghosts stay put and take the fluid's state mirrored after every density stage
+// (boundary/wall_states.hpp).
+enum class ParticleKind : std::uint8_t { fluid = 0, boundary = 1, inlet = 2, wall = 3 };
 
 template <int D>
 struct Particles {

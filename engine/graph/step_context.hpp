@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "boundary/wall_states.hpp"
 #include "core/box.hpp"
 #include "core/spatial_sort.hpp"
 #include "core/eos.hpp"
@@ -61,6 +62,9 @@ struct StepContext {
     // The step as a dataflow over blocks (graph/block_step.hpp) instead of one barrier per stage.
     bool block_graph = false;
     Vec<D> body_acceleration = Vec<D>::Zero();  // gravity on the fluid
+    // Whether there are wall ghosts (ParticleKind::wall) whose state is mirrored from the fluid
+    // after every density stage (boundary/wall_states.hpp).
+    bool walls = false;
     // Case-specific boundary conditions applied after each step (inlets, outlets, walls); may add
     // and remove particles (which Particles::generation tracks).
     std::function<void(Particles<D>&)> boundaries;
@@ -131,7 +135,12 @@ struct StepContext {
     // reads x, m, e, dt (the last step's), candidates; writes h, dhdt, rho, p, c
     void stage_density() {
         timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos, dt)); });
+        stage_wall_states();
         prepared = true;
+    }
+    // reads x, h, rho, p, v of the fluid, candidates; writes rho, p, v, e, c of the wall ghosts
+    void stage_wall_states() {
+        if (walls) timed(Stage::boundaries, [&] { mirror_wall_states<D, Kernel>(parts, box, candidates, eos, body_acceleration); });
     }
     void record_density(const DensityDiagnostics& d) {
         density_diag = d;

@@ -4,7 +4,8 @@
 //   neighbours -> density -> pairs -+-> timestep --+-> pair_forces -> integrate -> boundaries
 //                                   +-> gradients -+
 //
-// timestep and gradients depend only on the completed lists and run side by side; pair_forces
+// density includes the wall ghosts' mirrored states (boundary/wall_states.hpp). timestep and
+// gradients depend only on the completed lists and run side by side; pair_forces
 // waits for both (RSPH samples at the step's dt, GSPH order 2 needs the gradients). Inside each node the
 // stage runs its own parallel loop. neighbours and density are skipped when the state is already
 // prepared (after an output). With ctx.block_graph the step runs as a dataflow over particle
