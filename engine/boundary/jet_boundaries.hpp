@@ -6,13 +6,13 @@
 // - no-slip adiabatic wall: the wall ghosts stay put and mirror the state of the fluid next to
 //   them (boundary/wall_states.hpp); a fluid particle that reaches z < 0 is reflected (position
 //   and normal velocity), so none crosses the wall;
-// - pressure outlets: the ghosts beyond the other faces hold the ambient state at rest, and fluid
-//   that leaves the box is removed, in one compaction pass per step.
+// - pressure outlets on the other faces: a buffer of ghosts that moves with the gas, holds the
+//   ambient pressure and exchanges particles with the fluid (boundary/outlet_buffer.hpp).
 // New ids continue from `next_id` in index order, so they are unique and stable and do not
 // depend on the thread count.
 #include <cstdint>
-#include <vector>
 
+#include "boundary/outlet_buffer.hpp"
 #include "core/box.hpp"
 #include "core/particles.hpp"
 
@@ -23,12 +23,11 @@ struct JetBoundaries {
     double spacing = 1.0;
     int layers = 4;
     std::uint64_t next_id = 0;
-    std::uint64_t injected = 0, removed = 0;
+    std::uint64_t injected = 0, removed = 0, entered = 0;  // removed: gas that left through the outlets
+    OutletBuffer<3> outlets;
 
     void operator()(Particles<3>& p) {
         const std::size_t n = p.size();
-        std::vector<std::uint8_t> remove(n, 0);
-        std::size_t nremove = 0;
         for (std::size_t i = 0; i < n; ++i) {
             if (p.kind[i] == ParticleKind::inlet) {
                 if (p.x[i][2] < 0.0) continue;
@@ -50,15 +49,10 @@ struct JetBoundaries {
                 p.v[i][2] = -p.v[i][2];
                 p.vhalf[i][2] = -p.vhalf[i][2];
             }
-            if (x[0] < box.lo[0] || x[0] >= box.hi[0] || x[1] < box.lo[1] || x[1] >= box.hi[1] || x[2] >= box.hi[2]) {
-                remove[i] = 1;
-                ++nremove;
-            }
         }
-        if (nremove) {
-            remove.resize(p.size(), 0);
-            removed += p.compact(remove);
-        }
+        const auto counts = outlets.exchange(p, next_id);
+        removed += counts.left;
+        entered += counts.entered;
     }
 };
 

@@ -41,7 +41,7 @@ std::uint64_t make_free_jet(const FreeJetSetup& s, double support_factor, Partic
                 } else {
                     const double rho_a = s.ambient_rho_at(x[2]), p_a = s.ambient_p_at(x[2]);
                     n = p.append(x, Vec<3>::Zero(), rho_a * dx * dx * dx, rho_a, p_a, eos.internal_energy(rho_a, p_a), h,
-                                 id++, inside ? ParticleKind::fluid : k < 0 ? ParticleKind::wall : ParticleKind::boundary, 0);
+                                 id++, inside ? ParticleKind::fluid : k < 0 ? ParticleKind::wall : ParticleKind::outlet, 0);
                 }
                 p.c[n] = eos.sound_speed(p.rho[n], p.p[n]);
             }

@@ -46,7 +46,7 @@ void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
         p.e[i] = ctx.eos.internal_energy(p.rho[i], p.p[i]);
         p.c[i] = ctx.eos.sound_speed(p.rho[i], p.p[i]);
     }
-    ctx.stage_wall_states();  // mirror the balanced fluid (prepare() mirrored it before the balance)
+    ctx.stage_ghost_states();  // from the balanced fluid (prepare() set them before the balance)
 }
 
 nlohmann::json summary(const io::Params& params, const FreeJetResult& r, const FreeJetOptions& opt) {
@@ -59,7 +59,7 @@ nlohmann::json summary(const io::Params& params, const FreeJetResult& r, const F
     std::size_t fluid = 0;
     for (auto k : r.final_state.kind) fluid += k == ParticleKind::fluid;
     j["particles"] = {{"max", r.max_particles}, {"final", r.final_state.size()}, {"final_fluid", fluid},
-                      {"injected", r.injected}, {"removed", r.removed}};
+                      {"injected", r.injected}, {"removed", r.removed}, {"entered", r.entered}};
     const double area = std::numbers::pi * r.setup.nozzle_radius * r.setup.nozzle_radius;
     j["inlet_mass_flux"] = {{"measured", r.inlet_mass_flux},
                             {"rho_v_pi_r2", r.setup.jet_rho() * r.setup.nozzle_speed * area}};
@@ -87,6 +87,15 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     bc.box = ctx.box;
     bc.spacing = res.setup.spacing;
     bc.layers = jet_ghost_layers(res.setup.h_factor, Context::kernel::support_factor);
+    bc.outlets.box = ctx.box;
+    bc.outlets.open = {{{true, true}, {true, true}, {false, true}}};  // all faces but the bottom
+    bc.outlets.spacing = bc.spacing;
+    bc.outlets.layers = bc.layers;
+    bc.outlets.ambient_pressure = [s = res.setup](const Vec<3>& x) { return s.ambient_p_at(x[2]); };
+    bc.outlets.ambient_mass = [s = res.setup](const Vec<3>& x) { return s.ambient_rho_at(x[2]) * std::pow(s.spacing, 3); };
+    ctx.ghost_states = [&bc, &ctx](Particles<3>& p, const NeighbourCandidates& cand) {
+        bc.outlets.states<Context::kernel>(p, ctx.box, cand, ctx.eos.gamma);
+    };
     std::size_t max_particles = ctx.parts.size();
     std::ostringstream csv;
     csv << "time,jet_front,momentum_estimate,jet_mass,particles\n";
@@ -97,6 +106,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         bc.next_id = meta.at("next_id").get<std::uint64_t>();
         bc.injected = meta.at("injected").get<std::uint64_t>();
         bc.removed = meta.at("removed").get<std::uint64_t>();
+        bc.entered = meta.at("entered").get<std::uint64_t>();
         max_particles = meta.at("max_particles").get<std::size_t>();
         csv.str("");
         csv << meta.at("csv").get<std::string>();
@@ -139,6 +149,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         meta["next_id"] = bc.next_id;
         meta["injected"] = bc.injected;
         meta["removed"] = bc.removed;
+        meta["entered"] = bc.entered;
         meta["max_particles"] = max_particles;
         meta["csv"] = csv.str();
         meta["front"] = nlohmann::json::array();
@@ -161,6 +172,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     res.time = ctx.time;
     res.injected = bc.injected;
     res.removed = bc.removed;
+    res.entered = bc.entered;
     res.max_particles = max_particles;
     const double m_jet = res.setup.jet_rho() * std::pow(res.setup.spacing, 3);
     res.inlet_mass_flux = res.time > 0.0 ? static_cast<double>(bc.injected) * m_jet / res.time : 0.0;

@@ -14,8 +14,9 @@ namespace rsph {
 // ends, outlet ghosts; the inlet's reservoir) and only move with their own velocity; an inlet
 // particle becomes fluid when it crosses into the domain (boundary/jet_boundaries.hpp). Wall
 // ghosts stay put and take the fluid's state mirrored after every density stage
-// (boundary/wall_states.hpp).
-enum class ParticleKind : std::uint8_t { fluid = 0, boundary = 1, inlet = 2, wall = 3 };
+// (boundary/wall_states.hpp). Outlet ghosts take the fluid's velocity and the ambient pressure
+// and move with their `vhalf` (boundary/outlet_buffer.hpp).
+enum class ParticleKind : std::uint8_t { fluid = 0, boundary = 1, inlet = 2, wall = 3, outlet = 4 };
 
 template <int D>
 struct Particles {

@@ -10,8 +10,9 @@
 // Blocks whose density needs a re-query (stages/density.hpp) and those depending on them finish
 // after the dataflow. Every per-particle result is the one the per-stage graph computes (tested).
 //
-// With wall ghosts (ctx.walls) the pairs wait for every block's density: a ghost's mirrored state
-// reads the fluid of every block its list reaches, and any block may read the ghost.
+// With ghosts whose state follows the fluid (walls, outlets) the pairs wait for every block's
+// density: a ghost's state reads the fluid of every block its list reaches, and any block may
+// read the ghost.
 //
 // Stage timers: "density" covers density and pairs, "pair_forces" covers pair forces and
 // integration (they overlap).
@@ -78,11 +79,11 @@ void run_block_step(Context& ctx) {
                 [&](std::size_t k) {
                     const bool ok = density.solve_range(first(k), last(k));
                     deps[k] = detail::reached_blocks(ctx, k);
-                    return ok && !ctx.walls;  // with walls, every block's pairs wait (below)
+                    return ok && !ctx.has_ghost_states();  // else every block's pairs wait (below)
                 },
                 pairs_of);
             ctx.record_density(density.finish());
-            if (ctx.walls) mirror_wall_states<D, Kernel>(parts, ctx.box, ctx.candidates, ctx.eos, ctx.body_acceleration);
+            if (ctx.has_ghost_states()) ctx.update_ghost_states();
             parallel_for(left.size(), [&](std::size_t q) {
                 deps[left[q]] = detail::reached_blocks(ctx, left[q]);  // lists re-queried since
                 pairs_of(left[q]);

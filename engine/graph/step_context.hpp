@@ -65,6 +65,10 @@ struct StepContext {
     // Whether there are wall ghosts (ParticleKind::wall) whose state is mirrored from the fluid
     // after every density stage (boundary/wall_states.hpp).
     bool walls = false;
+    // Other ghosts whose state follows the fluid, set after every density stage and the walls
+    // (outlets: boundary/outlet_buffer.hpp); reads the fluid and the candidate lists.
+    std::function<void(Particles<D>&, const NeighbourCandidates&)> ghost_states;
+    bool has_ghost_states() const { return walls || static_cast<bool>(ghost_states); }
     // Case-specific boundary conditions applied after each step (inlets, outlets, walls); may add
     // and remove particles (which Particles::generation tracks).
     std::function<void(Particles<D>&)> boundaries;
@@ -135,12 +139,17 @@ struct StepContext {
     // reads x, m, e, dt (the last step's), candidates; writes h, dhdt, rho, p, c
     void stage_density() {
         timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos, dt)); });
-        stage_wall_states();
+        stage_ghost_states();
         prepared = true;
     }
-    // reads x, h, rho, p, v of the fluid, candidates; writes rho, p, v, e, c of the wall ghosts
-    void stage_wall_states() {
-        if (walls) timed(Stage::boundaries, [&] { mirror_wall_states<D, Kernel>(parts, box, candidates, eos, body_acceleration); });
+    // reads x, h, rho, p, e, v of the fluid, candidates; writes the state of wall and outlet ghosts
+    void stage_ghost_states() {
+        if (!has_ghost_states()) return;
+        timed(Stage::boundaries, [&] { update_ghost_states(); });
+    }
+    void update_ghost_states() {
+        if (walls) mirror_wall_states<D, Kernel>(parts, box, candidates, eos, body_acceleration);
+        if (ghost_states) ghost_states(parts, candidates);
     }
     void record_density(const DensityDiagnostics& d) {
         density_diag = d;

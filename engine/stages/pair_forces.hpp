@@ -217,7 +217,8 @@ public:
             if (!is_fluid(i)) {
                 parts.a[i].setZero();
                 parts.dedt[i] = 0.0;
-                parts.vhalf[i] = parts.v[i];
+                // an outlet ghost's vhalf is its motion (boundary/outlet_buffer.hpp)
+                if (parts.kind[i] != ParticleKind::outlet) parts.vhalf[i] = parts.v[i];
                 continue;
             }
             const auto ii = static_cast<std::uint32_t>(i);

@@ -1,0 +1,180 @@
+#pragma once
+// Pressure outlets as a buffer of ghosts that moves with the gas (in the manner of the open
+// boundaries of Tafuni et al. 2018, Comput. Methods Appl. Mech. Engrg. 342, 604), so that an
+// outlet neither holds gas back nor draws it out:
+// - state, after every density stage: p = p_a(x), the prescribed ambient pressure; e and v the
+//   fluid's, extrapolated with zero normal gradient: a kernel-weighted mean over the fluid in
+//   reach, layer by layer outward (each layer also averages the layers inside it), so that every
+//   ghost of a column has the velocity of the gas at the face; rho = p / ((gamma - 1) e). Like
+//   any outlet that fixes the pressure, it reflects sound as an open pipe end does, with the
+//   opposite sign (test: 35-65 % of a pulse's amplitude comes back);
+// - motion: a ghost beyond one face moves along its normal with the normal part of its velocity
+//   (vhalf), so columns stay columns and move with the gas next to them: the gas is never squeezed
+//   against, or pulled away from, the ghosts; a ghost beyond two or more faces (an edge or corner)
+//   stays put;
+// - exchange, after every step: fluid that leaves the box becomes a ghost where it is; a ghost
+//   that enters the box becomes fluid, and a new ghost takes its place `depth` further out in the
+//   same column; a ghost more than `depth` outside is deleted. All in index order, in one
+//   compaction pass, so the result does not depend on the thread count.
+// Gas at rest stays at rest (the ghosts then hold the ambient state) and a uniform flow through
+// the box stays uniform (tests/validation/test_outlet.cpp).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/box.hpp"
+#include "core/eos.hpp"
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "neighbours/candidates.hpp"
+
+namespace rsph {
+
+template <int D>
+struct OutletBuffer {
+    Box<D> box;                                 // the fluid's domain
+    std::array<std::array<bool, 2>, D> open{};  // open[k][0]: face x_k = lo_k is an outlet; [1]: hi_k
+    double spacing = 1.0;                       // lattice spacing: ghost columns are `spacing` apart
+    int layers = 4;                             // ghost layers: depth = layers * spacing
+    std::function<double(const Vec<D>&)> ambient_pressure;
+    std::function<double(const Vec<D>&)> ambient_mass;  // of a new ghost at x (lattice mass)
+
+    double depth() const { return layers * spacing; }
+
+    // Whether x lies beyond an outlet face on axis k, and how far.
+    bool beyond(const Vec<D>& x, int k) const {
+        return (open[k][0] && x[k] < box.lo[k]) || (open[k][1] && x[k] >= box.hi[k]);
+    }
+    double outside(const Vec<D>& x, int k) const {
+        if (open[k][0] && x[k] < box.lo[k]) return box.lo[k] - x[k];
+        if (open[k][1] && x[k] >= box.hi[k]) return x[k] - box.hi[k];
+        return 0.0;
+    }
+    bool beyond_any(const Vec<D>& x) const {
+        for (int k = 0; k < D; ++k)
+            if (beyond(x, k)) return true;
+        return false;
+    }
+    // The one axis on which x lies beyond an outlet face, -1 if none, -2 if several.
+    int face_axis(const Vec<D>& x) const {
+        int axis = -1;
+        for (int k = 0; k < D; ++k)
+            if (beyond(x, k)) axis = axis == -1 ? k : -2;
+        return axis;
+    }
+    double distance_outside(const Vec<D>& x) const {
+        double d = 0.0;
+        for (int k = 0; k < D; ++k) d = std::max(d, outside(x, k));
+        return d;
+    }
+    bool inside(const Vec<D>& x) const {
+        for (int k = 0; k < D; ++k)
+            if (x[k] < box.lo[k] || x[k] >= box.hi[k]) return false;
+        return true;
+    }
+
+    // The ghosts' state from the fluid (after the density stage; lists from the neighbour stage).
+    template <class Kernel>
+    void states(Particles<D>& p, const Box<D>& domain, const NeighbourCandidates& cand, double gamma) const {
+        const std::size_t n = p.size();
+        std::vector<std::int32_t> layer(n, -1);  // -1: not an outlet ghost
+        for (std::size_t i = 0; i < n; ++i)
+            if (p.kind[i] == ParticleKind::outlet)
+                layer[i] = std::min(layers, static_cast<int>(distance_outside(p.x[i]) / spacing));
+        for (int L = 0; L <= layers; ++L) {
+            parallel_for(n, [&](std::size_t g) {
+                if (layer[g] != L) return;
+                const double support = Kernel::support(p.h[g]);
+                double sw = 0.0, se = 0.0;
+                Vec<D> sv = Vec<D>::Zero();
+                for (const std::uint32_t f : cand.list[g]) {
+                    // the fluid, and the ghosts of the layers inside this one (set by earlier passes)
+                    if (!(p.kind[f] == ParticleKind::fluid || (layer[f] >= 0 && layer[f] < L))) continue;
+                    const double r = domain.displacement(p.x[g], p.x[f]).norm();
+                    if (r >= support) continue;
+                    const double wk = Kernel::w(r, p.h[g]);
+                    sw += wk;
+                    se += wk * p.e[f];
+                    sv += wk * p.v[f];
+                }
+                if (sw > 0.0) {
+                    p.e[g] = se / sw;
+                    p.v[g] = sv / sw;
+                }
+                p.p[g] = ambient_pressure(p.x[g]);
+                p.rho[g] = p.p[g] / ((gamma - 1.0) * p.e[g]);
+                p.c[g] = std::sqrt(gamma * p.p[g] / p.rho[g]);
+                const int k = face_axis(p.x[g]);
+                p.vhalf[g] = Vec<D>::Zero();
+                if (k >= 0) p.vhalf[g][k] = p.v[g][k];
+            });
+        }
+    }
+
+    struct Counts {
+        std::uint64_t entered = 0, left = 0;  // fluid particles that came in / went out
+    };
+
+    // After a step: the exchanges between fluid and buffer. New ghosts get ids from next_id.
+    Counts exchange(Particles<D>& p, std::uint64_t& next_id) const {
+        Counts counts;
+        const std::size_t n = p.size();
+        std::vector<std::uint8_t> remove(n, 0);
+        std::size_t nremove = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (p.kind[i] == ParticleKind::fluid) {
+                if (beyond_any(p.x[i])) {
+                    p.kind[i] = ParticleKind::outlet;
+                    const int k = face_axis(p.x[i]);
+                    p.vhalf[i] = Vec<D>::Zero();
+                    if (k >= 0) p.vhalf[i][k] = p.v[i][k];
+                    ++counts.left;
+                }
+                continue;
+            }
+            if (p.kind[i] != ParticleKind::outlet) continue;
+            if (inside(p.x[i])) {
+                // the column's face, where the ghost came in (it moved along one axis only): the nearest outlet face
+                double best = -1.0;
+                Vec<D> out = Vec<D>::Zero();
+                for (int k = 0; k < D; ++k)
+                    for (int s = 0; s < 2; ++s) {
+                        if (!open[k][s]) continue;
+                        const double d = s ? box.hi[k] - p.x[i][k] : p.x[i][k] - box.lo[k];
+                        if (best < 0.0 || d < best) {
+                            best = d;
+                            out = Vec<D>::Zero();
+                            out[k] = s ? 1.0 : -1.0;
+                        }
+                    }
+                const Vec<D> x = p.x[i] + depth() * out;
+                const Vec<D> v = p.v[i], motion = p.vhalf[i];
+                p.kind[i] = ParticleKind::fluid;
+                p.origin[i] = 0;
+                p.vhalf[i] = p.v[i];
+                const double rho = p.rho[i], pr = p.p[i], e = p.e[i], h = p.h[i], c = p.c[i];
+                const std::size_t k = p.append(x, v, ambient_mass(x), rho, pr, e, h, next_id++, ParticleKind::outlet, 0);
+                p.c[k] = c;
+                p.vhalf[k] = motion;
+                ++counts.entered;
+                continue;
+            }
+            if (distance_outside(p.x[i]) > depth()) {
+                remove[i] = 1;
+                ++nremove;
+            }
+        }
+        // Appends and the compaction change indices (Particles::generation: the lists are rebuilt);
+        // a change of kind alone keeps them valid, as every stage reads the kinds afresh.
+        if (nremove) {
+            remove.resize(p.size(), 0);
+            p.compact(remove);
+        }
+        return counts;
+    }
+};
+
+}  // namespace rsph

@@ -1,0 +1,168 @@
+// Pressure outlets (boundary/outlet_buffer.hpp), in 2D: a uniform flow through a channel whose
+// two ends are outlets stays uniform (the buffer lets gas out at one end and in at the other
+// at the ambient pressure, neither holding it back nor drawing it out); gas at rest stays at rest;
+// sound comes back with the opposite sign, as from an open pipe end; ghosts frozen at the
+// ambient state at rest, with the fluid that leaves removed (the scheme before the buffer),
+// close the channel.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "boundary/outlet_buffer.hpp"
+#include "graph/step_context.hpp"
+#include "graph/step_graph.hpp"
+
+namespace {
+
+constexpr double gamma_air = 1.4;
+constexpr int nx = 48, ny = 16;  // fluid cells; unit spacing, rho = p = 1, periodic in y
+
+struct ChannelRun {
+    double mass0 = 0.0, mass = 0.0;    // fluid mass in the channel, start and end
+    double max_dv = 0.0, max_dp = 0.0;  // largest |v - U| and |p - 1| of the fluid at the end
+    double dp_near = 0.0;               // the |p - 1| of largest size within 4 to 14 spacings of either end, signed
+    std::uint64_t left = 0, entered = 0;
+    std::size_t steps = 0;
+};
+
+// pulse: amplitude of a Gaussian pressure bump (width 3) at the channel's middle, made by the
+// internal energy at uniform density.
+ChannelRun run_channel(rsph::SchemeKind kind, double U, double t_end, bool buffer, double pulse = 0.0) {
+    using Context = rsph::StepContext<2>;
+    Context ctx;
+    ctx.scheme.kind = kind;
+    ctx.eos.gamma = gamma_air;
+    const int g = static_cast<int>(std::ceil(3.0 * ctx.density.h_factor)) + 1;
+    ctx.box.lo = rsph::Vec<2>(-g - 1.0, 0.0);  // room for the buffers beyond the channel's ends
+    ctx.box.hi = rsph::Vec<2>(nx + g + 1.0, ny);
+    ctx.box.periodic = {false, true};
+    rsph::OutletBuffer<2> out;
+    out.box.lo = rsph::Vec<2>(0.0, 0.0);
+    out.box.hi = rsph::Vec<2>(nx, ny);
+    out.box.periodic = {false, true};
+    out.open = {{{true, true}, {false, false}}};
+    out.layers = g;
+    out.ambient_pressure = [](const rsph::Vec<2>&) { return 1.0; };
+    out.ambient_mass = [](const rsph::Vec<2>&) { return 1.0; };
+    const rsph::ParticleKind ghost = buffer ? rsph::ParticleKind::outlet : rsph::ParticleKind::boundary;
+    std::uint64_t id = 0;
+    for (int i = -g; i < nx + g; ++i)
+        for (int j = 0; j < ny; ++j) {
+            const bool fluid = i >= 0 && i < nx;
+            ctx.parts.append(rsph::Vec<2>(i + 0.5, j + 0.5), rsph::Vec<2>(fluid || buffer ? U : 0.0, 0.0), 1.0, 1.0, 1.0,
+                             1.0 / (gamma_air - 1.0), ctx.density.h_factor, id++,
+                             fluid ? rsph::ParticleKind::fluid : ghost);
+        }
+    ChannelRun r;
+    if (buffer) {
+        ctx.ghost_states = [&](rsph::Particles<2>& p, const rsph::NeighbourCandidates& cand) {
+            out.states<Context::kernel>(p, ctx.box, cand, gamma_air);
+        };
+        ctx.boundaries = [&](rsph::Particles<2>& p) {
+            const auto c = out.exchange(p, id);
+            r.left += c.left;
+            r.entered += c.entered;
+        };
+    } else {  // frozen ghosts; fluid that leaves the channel is removed
+        ctx.boundaries = [&](rsph::Particles<2>& p) {
+            std::vector<std::uint8_t> remove(p.size(), 0);
+            for (std::size_t i = 0; i < p.size(); ++i)
+                remove[i] = p.kind[i] == rsph::ParticleKind::fluid && (p.x[i][0] < 0.0 || p.x[i][0] >= nx);
+            r.left += p.compact(remove);
+        };
+    }
+    // pressure exactly 1 with the lattice's summation density; ghosts with the fluid's h
+    ctx.prepare();
+    const double h_fluid = ctx.parts.h[static_cast<std::size_t>(nx / 2 * ny + g * ny)];
+    for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
+        if (ctx.parts.kind[i] != rsph::ParticleKind::fluid) ctx.parts.h[i] = h_fluid;
+        const double dx = (ctx.parts.x[i][0] - 0.5 * nx) / 3.0;
+        ctx.parts.p[i] = ctx.parts.kind[i] == rsph::ParticleKind::fluid ? 1.0 + pulse * std::exp(-dx * dx) : 1.0;
+        ctx.parts.e[i] = ctx.parts.p[i] / ((gamma_air - 1.0) * ctx.parts.rho[i]);
+        ctx.parts.c[i] = std::sqrt(gamma_air * ctx.parts.p[i] / ctx.parts.rho[i]);
+    }
+    ctx.stage_ghost_states();
+    auto fluid_mass = [&] {
+        double m = 0.0;
+        for (std::size_t i = 0; i < ctx.parts.size(); ++i)
+            if (ctx.parts.kind[i] == rsph::ParticleKind::fluid) m += ctx.parts.m[i];
+        return m;
+    };
+    r.mass0 = fluid_mass();
+    rsph::StepGraph<Context> graph(ctx);
+    while (ctx.time < t_end) {
+        ctx.dt_limit = t_end - ctx.time;
+        graph.run_step();
+    }
+    r.mass = fluid_mass();
+    r.steps = ctx.step;
+    for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
+        if (ctx.parts.kind[i] != rsph::ParticleKind::fluid) continue;
+        r.max_dv = std::max(r.max_dv, (ctx.parts.v[i] - rsph::Vec<2>(U, 0.0)).norm());
+        r.max_dp = std::max(r.max_dp, std::abs(ctx.parts.p[i] - 1.0));
+        const double d = std::min(ctx.parts.x[i][0], nx - ctx.parts.x[i][0]);
+        if (d >= 4.0 && d < 14.0 && std::abs(ctx.parts.p[i] - 1.0) > std::abs(r.dp_near)) r.dp_near = ctx.parts.p[i] - 1.0;
+    }
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("outlets: a uniform flow through a channel with outlets at both ends stays uniform") {
+    using Case = std::pair<std::string, rsph::SchemeKind>;
+    for (const auto& [name, kind] : {Case{"rsph", rsph::SchemeKind::rsph}, Case{"gsph", rsph::SchemeKind::gsph},
+                                     Case{"sph", rsph::SchemeKind::sph}}) {
+        for (const double U : {0.2, -0.2}) {  // Mach 0.17, either way
+            CAPTURE(name);
+            CAPTURE(U);
+            const ChannelRun r = run_channel(kind, U, 40.0, true);  // the gas moves 8 spacings
+            MESSAGE(name << " U = " << U << ": max |v - U| " << r.max_dv << ", max |p - 1| " << r.max_dp << ", mass "
+                         << r.mass / r.mass0 - 1.0 << " relative, " << r.left << " out, " << r.entered << " in, "
+                         << r.steps << " steps");
+            // a translation of the whole lattice, ghosts included: uniform to round-off (measured
+            // 1e-13 to 1.6e-12); frozen ghosts: |v - U| 0.39, |p - 1| 0.055 (below)
+            CHECK(r.max_dv < 1e-10);
+            CHECK(r.max_dp < 1e-10);
+            CHECK(std::abs(r.mass / r.mass0 - 1.0) < 1e-12);
+            CHECK(r.left >= 7 * ny);
+            CHECK(r.entered >= 7 * ny);
+        }
+    }
+}
+
+TEST_CASE("outlets: gas at rest stays at rest") {
+    const ChannelRun r = run_channel(rsph::SchemeKind::rsph, 0.0, 10.0, true);
+    MESSAGE("at rest: max |v| " << r.max_dv << ", max |p - 1| " << r.max_dp);
+    CHECK(r.max_dv < 1e-12);
+    CHECK(r.max_dp < 1e-12);
+    CHECK(r.left == 0);
+    CHECK(r.entered == 0);
+}
+
+TEST_CASE("outlets: frozen ghosts at the ambient state at rest hold the flow back") {
+    const ChannelRun r = run_channel(rsph::SchemeKind::rsph, 0.2, 40.0, false);
+    MESSAGE("frozen ghosts: max |v - U| " << r.max_dv << ", max |p - 1| " << r.max_dp << ", mass "
+                                          << r.mass / r.mass0 - 1.0 << " relative, " << r.left << " out");
+    CHECK(r.max_dv > 0.1 * 0.2);
+    CHECK(r.left == 0);  // nothing gets out: the frozen ghosts close the channel
+}
+
+TEST_CASE("outlets: like an open pipe end, an outlet reflects sound with the opposite sign") {
+    // a bump of 2 % splits into two pulses of 1 % that reach the ends at t ~ 20; at t = 30 their
+    // reflections are 4 to 14 spacings from the ends, clear of what the bump leaves at the middle.
+    // A pressure outlet fixes p, so a compression comes back as a rarefaction (an ideal open end:
+    // all of it); frozen ghosts would send it back as a compression.
+    using Case = std::pair<std::string, rsph::SchemeKind>;
+    for (const auto& [name, kind] : {Case{"rsph", rsph::SchemeKind::rsph}, Case{"gsph", rsph::SchemeKind::gsph},
+                                     Case{"sph", rsph::SchemeKind::sph}}) {
+        CAPTURE(name);
+        const ChannelRun r = run_channel(kind, 0.0, 30.0, true, 0.02);
+        MESSAGE(name << ": reflected pulse " << r.dp_near << " of an incident 0.01");
+        CHECK(r.dp_near < -0.3 * 0.01);
+        CHECK(r.dp_near > -1.0 * 0.01);
+    }
+    const ChannelRun frozen = run_channel(rsph::SchemeKind::rsph, 0.0, 30.0, false, 0.02);
+    MESSAGE("frozen ghosts: reflected pulse " << frozen.dp_near);
+    CHECK(frozen.dp_near > 0.3 * 0.01);
+}
