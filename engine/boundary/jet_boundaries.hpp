@@ -13,13 +13,11 @@
 #include <cstdint>
 
 #include "boundary/outlet_buffer.hpp"
-#include "core/box.hpp"
 #include "core/particles.hpp"
 
 namespace rsph {
 
 struct JetBoundaries {
-    Box<3> box;
     double spacing = 1.0;
     int layers = 4;
     std::uint64_t next_id = 0;

@@ -84,7 +84,6 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     ctx.walls = true;
     JetBoundaries bc;
     bc.next_id = make_free_jet(res.setup, Context::kernel::support_factor, ctx.parts, ctx.box);
-    bc.box = ctx.box;
     bc.spacing = res.setup.spacing;
     bc.layers = jet_ghost_layers(res.setup.h_factor, Context::kernel::support_factor);
     bc.outlets.box = ctx.box;
