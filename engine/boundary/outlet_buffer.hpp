@@ -14,8 +14,8 @@
 //   stays put;
 // - exchange, after every step: fluid that leaves the box becomes a ghost where it is; a ghost
 //   that enters the box becomes fluid, and a new ghost takes its place `depth` further out in the
-//   same column; a ghost more than `depth` outside is deleted. All in index order, in one
-//   compaction pass, so the result does not depend on the thread count.
+//   same column; ghosts more than `depth` outside are deleted, in batches. All in index order,
+//   in one compaction pass, so the result does not depend on the thread count.
 // Gas at rest stays at rest (the ghosts then hold the ambient state) and a uniform flow through
 // the box stays uniform (tests/validation/test_outlet.cpp).
 #include <algorithm>
@@ -168,8 +168,10 @@ struct OutletBuffer {
             }
         }
         // Appends and the compaction change indices (Particles::generation: the lists are rebuilt);
-        // a change of kind alone keeps them valid, as every stage reads the kinds afresh.
-        if (nremove) {
+        // a change of kind alone keeps them valid, as every stage reads the kinds afresh. A ghost
+        // beyond the buffer touches no fluid, so they are deleted in batches, not one rebuild
+        // each: when they exceed 1/256 of the particles (a rule on the state, so a restart repeats it).
+        if (nremove * 256 > n) {
             remove.resize(p.size(), 0);
             p.compact(remove);
         }
