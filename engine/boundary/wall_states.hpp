@@ -21,9 +21,9 @@
 namespace rsph {
 
 // The mirrored state of wall ghost w from its candidate list (ascending, so the sums run in one
-// fixed order whatever the thread count). False if no fluid is in reach.
+// fixed order whatever the thread count). Unchanged if no fluid is in reach.
 template <int D, class Kernel>
-bool mirror_wall_state(Particles<D>& p, const Box<D>& box, const NeighbourCandidates& cand, const IdealGas& eos,
+void mirror_wall_state(Particles<D>& p, const Box<D>& box, const NeighbourCandidates& cand, const IdealGas& eos,
                        const Vec<D>& body, std::size_t w) {
     const double support = Kernel::support(p.h[w]);
     double sw = 0.0, sp = 0.0, se = 0.0;
@@ -39,14 +39,12 @@ bool mirror_wall_state(Particles<D>& p, const Box<D>& box, const NeighbourCandid
         se += wk * p.e[f];
         sv += wk * p.v[f];
     }
-    if (!(sw > 0.0)) return false;
+    if (!(sw > 0.0)) return;
     p.p[w] = sp / sw;
     p.e[w] = se / sw;
     p.rho[w] = p.p[w] / ((eos.gamma - 1.0) * p.e[w]);
     p.v[w] = -sv / sw;
-    p.vhalf[w] = p.v[w];
     p.c[w] = eos.sound_speed(p.rho[w], p.p[w]);
-    return true;
 }
 
 // Every wall ghost (ParticleKind::wall); each writes only its own state and reads only fluid.
