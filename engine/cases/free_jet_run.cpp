@@ -80,6 +80,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     using Context = StepContext<3>;
     Context ctx;
     configure_step(ctx, params);
+    ctx.reuse_neighbours = opt.reuse_neighbours;
     ctx.body_acceleration = Vec<3>(0.0, 0.0, -res.setup.gravity);
     ctx.walls = true;
     JetBoundaries bc;
@@ -121,8 +122,8 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         max_particles = std::max(max_particles, p.size());
     };
     // The wall reflects a particle that crossed z = 0 back to -z: closer to where it was before the
-    // step than the step took it, so the neighbour lists' skin still covers it. Injection and
-    // removal change Particles::generation, which rebuilds the lists.
+    // step than the step took it, so the neighbour lists' skin still covers it. Injected particles
+    // extend the lists; removal changes Particles::generation, which rebuilds them.
     ctx.boundaries_move_particles = false;
 
     std::optional<io::RunOutput> out;

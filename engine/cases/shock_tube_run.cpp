@@ -45,6 +45,7 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     using Context = StepContext<1>;
     Context ctx;
     configure_step(ctx, params);
+    ctx.reuse_neighbours = opt.reuse_neighbours;
     ctx.parts = make_shock_tube(res.setup, Context::kernel::support_factor, ctx.box);
 
     res.start = conserved_totals(ctx.parts);

@@ -41,8 +41,9 @@ struct Particles {
     std::vector<double> dedt;  // internal-energy rate
     std::vector<Vec<D>> vhalf;  // time-centred velocity of eq. (25), used to move the particle
 
-    // Bumped whenever particles are added, removed or reordered: index-based structures built
-    // before (neighbour lists) are then stale.
+    // Bumped whenever particles are removed or reordered (or resized): index-based structures
+    // built before (neighbour lists) are then stale. Appending keeps every index: structures
+    // that know fewer particles than size() may be extended (neighbours/candidates.hpp).
     std::uint64_t generation = 0;
 
     std::size_t size() const { return x.size(); }
@@ -63,7 +64,7 @@ struct Particles {
                        double pressure, double energy, double smoothing, std::uint64_t ident,
                        ParticleKind k, std::int32_t orig = 0) {
         const std::size_t i = size();
-        resize(i + 1);
+        for_each_array([i](auto& arr) { arr.resize(i + 1); });
         x[i] = pos; v[i] = vel; m[i] = mass; rho[i] = density; p[i] = pressure; e[i] = energy;
         h[i] = smoothing; dhdt[i] = 0.0; c[i] = 0.0; id[i] = ident; kind[i] = k; origin[i] = orig;
         a[i].setZero(); dedt[i] = 0.0; vhalf[i] = vel;

@@ -107,10 +107,11 @@ struct StepContext {
     bool rebuild_next = true;
 
     // reads x, h, candidates.moved; writes tree, candidates (and, every sort_interval steps, the
-    // particle order). The candidates are rebuilt when the particles changed (added, removed,
-    // reordered), when the last density stage had to re-query many of them, when many moved
-    // fast or the fastest moved more than max_widening skins (neighbours/candidates.hpp), or
-    // always if reuse_neighbours is off; otherwise only the fast particles are re-queried.
+    // particle order). The candidates are rebuilt when particles were removed or reordered, when
+    // the last density stage had to re-query many of them, when many moved fast (appended ones
+    // count as fast) or the fastest moved more than max_widening skins (neighbours/candidates.hpp),
+    // or always if reuse_neighbours is off; otherwise the lists are extended to the appended
+    // particles and only the fast particles are re-queried.
     void stage_neighbours() {
         timed(Stage::neighbours, [&] {
             if (sort_interval && step % sort_interval == 0) {
@@ -122,6 +123,7 @@ struct StepContext {
             bool rebuild = !reuse_neighbours || rebuild_next || !candidates.valid_for(parts.generation);
             MotionSinceBuild motion;
             if (!rebuild) {
+                candidates.extend(parts.size());
                 motion = motion_since_build(candidates);
                 rebuild = static_cast<double>(motion.fast) > rebuild_fraction * static_cast<double>(parts.size()) ||
                           motion.max_moved > max_widening * candidates.min_skin;
@@ -132,6 +134,7 @@ struct StepContext {
                 ++timers.neighbour_rebuilds;
                 rebuild_next = false;
             } else {
+                tree.extend(parts.x);
                 refresh_fast<D, Kernel>(tree, parts, density.search_margin, motion, candidates);
             }
         });
@@ -196,9 +199,9 @@ struct StepContext {
         prepared = false;
     }
 
-    // reads and writes whatever the case's boundary conditions need. Added and removed particles
-    // invalidate the neighbour lists through Particles::generation; moved ones only if
-    // boundaries_move_particles.
+    // reads and writes whatever the case's boundary conditions need. Removed particles invalidate
+    // the neighbour lists through Particles::generation, appended ones extend them; moved ones
+    // invalidate them only if boundaries_move_particles.
     void stage_boundaries() {
         if (!boundaries) return;
         timed(Stage::boundaries, [&] { boundaries(parts); });

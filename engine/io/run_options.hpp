@@ -14,6 +14,7 @@ struct RunOptions {
     std::uint64_t progress_every = 100;  // steps between plain progress lines when not on a terminal
     int threads = 0;                     // only recorded; the caller sets the TBB limit
     std::optional<std::filesystem::path> restart;  // continue from this folder's checkpoint.bin
+    bool reuse_neighbours = true;  // false: neighbour lists queried afresh every step (tests: same results)
 };
 
 }  // namespace rsph

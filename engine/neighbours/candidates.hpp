@@ -16,8 +16,14 @@
 // (rebuild, fast re-query, or the density stage's re-query when h outgrows the guarantee,
 // stages/density.hpp) is exact. Only the particles that move need work each step, so a flow
 // where few particles move fast (the free jet) keeps its lists for many steps; the step context
-// rebuilds everything when particles were added, removed or reordered, when too many are fast or
+// rebuilds everything when particles were removed or reordered, when too many are fast or
 // needed a re-query, or when the fastest moved so far that the re-queries get wide.
+//
+// Appended particles. Appending keeps every index, so the lists stay valid for the particles they
+// know and are extended in place (`extend`): the particles appended since the build are in the
+// tree's second part at their present positions (kdtree.hpp) and count as fast until the next
+// build, so each step re-queries them and inserts them into the slow lists near them. An inlet or
+// outlet that adds a few particles per step then costs a few re-queries, not a rebuild.
 //
 // Every loop over the lists skips the entries that do not interact (neighbour_lists.hpp), and the
 // lists are ascending, so the sums over partners, and the results of a run, are the same however
@@ -60,8 +66,17 @@ struct NeighbourCandidates {
     std::size_t fast = 0;     // fast particles this step
     std::size_t fast_inserted = 0;  // entries of fast particles inserted into slow lists this step
     std::uint64_t generation = ~std::uint64_t{0};  // Particles::generation the lists index into
+    std::size_t built = 0;    // particles at the last full query; those appended since are fast
 
     bool valid_for(std::uint64_t particle_generation) const { return generation == particle_generation; }
+    bool is_fast(std::size_t a) const { return a >= built || moved[a] > slow_limit; }
+    // Room for the particles appended since the last query (their lists are filled by refresh_fast).
+    void extend(std::size_t n) {
+        list.resize(n);
+        radius.resize(n, 0.0);
+        moved.resize(n, 0.0);
+        round_of_query.resize(n, round - 1);  // not queried in this round: guarantees nothing until it is
+    }
     // Every b with |x_a - x_b| < guaranteed(a) is in list[a].
     double guaranteed(std::size_t a) const {
         if (round_of_query[a] == round) return radius[a];
@@ -122,6 +137,7 @@ void query_candidates(const KdTree<D>& tree, const Particles<D>& parts, double m
     cand.fast_radius = std::numeric_limits<double>::infinity();
     cand.fast = cand.fast_inserted = 0;
     cand.generation = parts.generation;
+    cand.built = n;
     const std::size_t groups = (n + candidate_group_size - 1) / candidate_group_size;
     parallel_for_chunks(groups, [&](std::size_t g0, std::size_t g1) {
         std::vector<std::uint32_t> near;
@@ -196,31 +212,33 @@ void requery(const KdTree<D>& tree, const std::vector<Vec<D>>& x, std::size_t a,
 
 // How far the particles moved since the build, for the decision to rebuild or to refresh.
 struct MotionSinceBuild {
-    std::size_t fast = 0;  // particles that moved more than slow_limit
-    double max_moved = 0.0;
+    std::size_t fast = 0;    // particles that moved more than slow_limit, and those appended since
+    double max_moved = 0.0;  // over the tree's built part (its appended part is at present positions)
 };
 
 inline MotionSinceBuild motion_since_build(const NeighbourCandidates& cand) {
-    const std::size_t n = cand.moved.size();
-    return {parallel_count(n, [&](std::size_t i) { return cand.moved[i] > cand.slow_limit ? 1 : 0; }),
+    const std::size_t n = std::min(cand.built, cand.moved.size());
+    return {parallel_count(n, [&](std::size_t i) { return cand.moved[i] > cand.slow_limit ? 1 : 0; }) +
+                (cand.moved.size() - n),
             parallel_max(n, [&](std::size_t i) { return cand.moved[i]; })};
 }
 
 // The start of a step on kept lists: re-query every fast particle at the current positions with
 // one radius covering every particle's margin * support, and insert it into the lists of the
 // slow particles it finds that lack it (in sorted order, so the lists do not depend on the
-// thread count). See the top of the file for what the lists then guarantee.
+// thread count). See the top of the file for what the lists then guarantee. The tree's appended
+// part must be current (KdTree::extend) and the lists extended to every particle.
 template <int D, class Kernel>
 void refresh_fast(const KdTree<D>& tree, const Particles<D>& parts, double margin, const MotionSinceBuild& motion,
                   NeighbourCandidates& cand) {
     const std::size_t n = parts.size();
     ++cand.round;
     cand.max_moved = motion.max_moved;
-    cand.slow_moved = parallel_max(n, [&](std::size_t i) { return cand.moved[i] > cand.slow_limit ? 0.0 : cand.moved[i]; });
+    cand.slow_moved = parallel_max(n, [&](std::size_t i) { return cand.is_fast(i) ? 0.0 : cand.moved[i]; });
     std::vector<std::uint32_t> fast;
     fast.reserve(motion.fast);
     for (std::size_t i = 0; i < n; ++i)
-        if (cand.moved[i] > cand.slow_limit) fast.push_back(static_cast<std::uint32_t>(i));
+        if (cand.is_fast(i)) fast.push_back(static_cast<std::uint32_t>(i));
     cand.fast = fast.size();
     cand.fast_inserted = 0;
     if (fast.empty()) {
@@ -238,7 +256,7 @@ void refresh_fast(const KdTree<D>& tree, const Particles<D>& parts, double margi
         for (std::size_t k = k0; k < k1; ++k) {
             const std::uint32_t b = fast[k];
             for (const std::uint32_t a : cand.list[b]) {
-                if (a == b || cand.moved[a] > cand.slow_limit) continue;
+                if (a == b || cand.is_fast(a)) continue;
                 const auto& la = cand.list[a];
                 if (!std::binary_search(la.begin(), la.end(), b)) out.emplace_back(a, b);
             }

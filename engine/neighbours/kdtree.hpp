@@ -4,6 +4,10 @@
 // build time; neighbours/candidates.hpp widens and re-filters them). Queries are const and run
 // concurrently from the stages. Periodic axes are handled by querying the images of the search
 // ball that cross a periodic face.
+//
+// Particles appended after the build (inlets, outlets) are indexed by a small second tree over
+// x[built(), size) at the positions of the last `extend`, so that a handful of new particles does
+// not cost a rebuild of the whole tree and of every neighbour list.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -61,16 +65,40 @@ public:
         box_ = box;
         tree_ = std::make_unique<Tree>(D, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size_));
         if (!x.empty()) tree_->buildIndex();
+        appended_.reset();
     }
 
-    std::size_t size() const { return cloud_.x ? cloud_.x->size() : 0; }
+    // Index x[built(), x.size()), the particles appended since the build, at their present
+    // positions (the built part keeps its snapshot). Call again whenever they moved.
+    void extend(const std::vector<Vec<D>>& x) {
+        if (x.size() <= built()) {
+            appended_.reset();
+            return;
+        }
+        if (!appended_) appended_ = std::make_unique<KdTree>(leaf_size_);
+        appended_->build(std::vector<Vec<D>>(x.begin() + static_cast<std::ptrdiff_t>(built()), x.end()), box_);
+    }
+
+    std::size_t built() const { return cloud_.x ? cloud_.x->size() : 0; }
+    std::size_t size() const { return built() + (appended_ ? appended_->size() : 0); }
     const Box<D>& box() const { return box_; }
 
-    // All indices j with |x_j - q| < radius (minimum image on periodic axes), in the tree's
-    // (deterministic) traversal order, or sorted ascending where periodic images were searched.
+    // All indices j with |x_j - q| < radius (minimum image on periodic axes): the built part in
+    // the tree's (deterministic) traversal order, or sorted ascending where periodic images were
+    // searched, then the appended part likewise.
     void radius_query(const Vec<D>& q, double radius, std::vector<Index>& out) const {
+        query_built(q, radius, out);
+        if (!appended_) return;
+        std::vector<Index> more;
+        appended_->radius_query(q, radius, more);
+        const Index base = static_cast<Index>(built());
+        for (const Index j : more) out.push_back(base + j);
+    }
+
+private:
+    void query_built(const Vec<D>& q, double radius, std::vector<Index>& out) const {
         out.clear();
-        if (size() == 0) return;
+        if (built() == 0) return;
         const double r2 = radius * radius;
         const nanoflann::SearchParams params(32, 0.0f, false);
         auto collect = [&](const Vec<D>& centre) {
@@ -109,12 +137,12 @@ public:
         }
     }
 
-private:
     std::size_t leaf_size_;
     std::vector<Vec<D>> points_;  // positions at build time
     PositionCloud<D> cloud_;
     Box<D> box_;
     std::unique_ptr<Tree> tree_;
+    std::unique_ptr<KdTree> appended_;  // particles appended since the build
 };
 
 }  // namespace rsph

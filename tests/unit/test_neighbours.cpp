@@ -174,7 +174,7 @@ void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t s
             const NeighbourStats st = find_interactions<D, GaussianKernel<D>>(ps, box, cand);
             std::vector<std::uint64_t> got;
             std::size_t self_entries = 0, boundary_pairs = 0, unsorted_lists = 0;
-            for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t i = 0; i < ps.size(); ++i) {
                 if (!std::is_sorted(cand.list[i].begin(), cand.list[i].end())) ++unsorted_lists;
                 for_each_partner<D, GaussianKernel<D>>(ps, box, cand.list[i], i, [&](std::uint32_t j, const Vec<D>&, double) {
                     if (j == i) ++self_entries;
@@ -195,16 +195,18 @@ void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t s
         const NeighbourStats st = check_partners(parts, want);
 
         // The lists kept over steps: most particles move a little, every third one fast (some
-        // across periodic faces). After each step the fast ones are re-queried and inserted into
-        // the slow lists (refresh_fast, the neighbour stage on kept lists), particles whose lists
-        // no longer guarantee their support are re-queried from the tree of the old positions
-        // (as the density stage does), and the partners still equal brute force.
+        // across periodic faces), and 2 % more are appended each step (as inlets and outlets do).
+        // After each step the lists are extended to the new particles, the tree indexes them at
+        // their present positions, the fast and the new ones are re-queried and inserted into the
+        // slow lists (refresh_fast, the neighbour stage on kept lists), particles whose lists no
+        // longer guarantee their support are re-queried from the tree of the old positions (as
+        // the density stage does), and the partners still equal brute force.
         auto moved = parts;
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
         std::size_t requeried = 0, fast = 0, inserted = 0;
         for (int s = 0; s < 3; ++s) {
             CAPTURE(s);
-            for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t i = 0; i < moved.size(); ++i) {
                 const double step = (i % 3 == 0 ? 0.3 : 0.01) * h0;
                 Vec<D> d;
                 for (int k = 0; k < D; ++k) d[k] = u(rng);
@@ -212,10 +214,23 @@ void check_pair_list(std::uint32_t periodic_mask, std::size_t n, std::uint64_t s
                 moved.x[i] = box.wrap(moved.x[i] + d);
                 cand.moved[i] += d.norm();
             }
-            refresh_fast<D, GaussianKernel<D>>(tree, moved, margin, motion_since_build(cand), cand);
-            fast = cand.fast;
+            const std::uint64_t generation = moved.generation;
+            for (std::size_t k = 0; k < n / 50; ++k) {
+                Vec<D> x;
+                for (int j = 0; j < D; ++j) x[j] = box.lo[j] + u01(rng) * (box.hi[j] - box.lo[j]);
+                moved.append(x, Vec<D>::Zero(), 1.0, 1.0, 1.0, 1.0, h0 * (1.0 + 3.0 * u01(rng)), n + moved.size(),
+                             u01(rng) < 0.15 ? ParticleKind::boundary : ParticleKind::fluid);
+            }
+            CHECK(moved.generation == generation);  // appending keeps the indices
+            cand.extend(moved.size());
+            tree.extend(moved.x);
+            CHECK(tree.size() == moved.size());
+            const MotionSinceBuild motion = motion_since_build(cand);
+            CHECK(motion.fast >= moved.size() - n);  // the appended ones are fast
+            refresh_fast<D, GaussianKernel<D>>(tree, moved, margin, motion, cand);
+            fast = cand.fast - (moved.size() - n);
             inserted += cand.fast_inserted;
-            for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t i = 0; i < moved.size(); ++i)
                 if (GaussianKernel<D>::support(moved.h[i]) > cand.guaranteed(i)) {
                     requery(tree, moved.x, i, GaussianKernel<D>::support(moved.h[i]) * margin, cand);
                     ++requeried;

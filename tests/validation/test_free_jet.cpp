@@ -155,3 +155,31 @@ TEST_CASE("free jet: bitwise the same on 1 and 2 threads while particles enter")
     CHECK(one.final_state.rho == two.final_state.rho);
     CHECK(one.final_state.h == two.final_state.h);
 }
+
+TEST_CASE("free jet: lists extended in place for appended particles give bitwise the run with fresh lists") {
+    // The inlet appends particles (and the outlets, later in the run); the kept lists take them in
+    // without a rebuild (neighbours/candidates.hpp), and the run is the one with every list
+    // queried afresh every step.
+    const auto params = jet_params({"scheme=rsph", "t_end=0.02"});
+    rsph::FreeJetOptions fresh_lists;
+    fresh_lists.reuse_neighbours = false;
+    const auto kept = rsph::run_free_jet(params, {});
+    const auto fresh = rsph::run_free_jet(params, fresh_lists);
+    REQUIRE(kept.failure.empty());
+    REQUIRE(fresh.failure.empty());
+    MESSAGE("injected " << kept.injected << ", entered " << kept.entered << " in " << kept.steps << " steps; "
+                        << kept.timers.neighbour_rebuilds << " rebuilds");
+    CHECK(kept.injected > 0);
+    CHECK(fresh.timers.neighbour_rebuilds == fresh.timers.calls[static_cast<int>(rsph::Stage::neighbours)]);
+    CHECK(kept.timers.neighbour_rebuilds * 4 < kept.steps);
+    CHECK(kept.steps == fresh.steps);
+    CHECK(kept.injected == fresh.injected);
+    CHECK(kept.entered == fresh.entered);
+    CHECK(kept.removed == fresh.removed);
+    CHECK(kept.final_state.id == fresh.final_state.id);
+    CHECK(kept.final_state.x == fresh.final_state.x);
+    CHECK(kept.final_state.v == fresh.final_state.v);
+    CHECK(kept.final_state.e == fresh.final_state.e);
+    CHECK(kept.final_state.rho == fresh.final_state.rho);
+    CHECK(kept.final_state.h == fresh.final_state.h);
+}
