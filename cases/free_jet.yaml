@@ -1,10 +1,12 @@
 # The paper's free jet (Section 4.4): a 16 m nozzle (radius 8 m) at the centre of the bottom of a
-# 160 m x 160 m x 960 m box, air at 273 K and 101 kPa, injected at 500 m/s. The box is tall enough
-# for the momentum-balance head speed (250 m/s: the front at ~750 m at t = 3 s).
+# 160 m x 160 m x 480 m box, air at 273 K and 101 kPa, injected at 500 m/s. The paper gives no box
+# size. The fronts reach about 365 m by t = 3 s (half the momentum-balance estimate, README "Free
+# jet"), so the top outlet stays more than 100 m ahead; on the small preset a top outlet only 38 m
+# ahead of the front (box.z = 128) moves the front at 0.4 s by less than 0.1 % (README).
 case: free_jet
 description: "Free jet, Section 4.4"
 spacing: 4.0
-box: {x: 160.0, y: 160.0, z: 960.0}
+box: {x: 160.0, y: 160.0, z: 480.0}
 nozzle: {radius: 8.0, speed: 500.0}
 ambient: {p: 101000.0, T: 273.0}
 jet: {p: 101000.0, T: 273.0}
