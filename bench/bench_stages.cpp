@@ -7,6 +7,7 @@
 //   build/bench/rsph_bench --benchmark_filter='/22/'        the 10^4 boxes only
 #include <benchmark/benchmark.h>
 
+#include <random>
 #include <string>
 
 #include "cases/lattice_box.hpp"
@@ -55,6 +56,33 @@ void BM_neighbour_query(benchmark::State& st) {  // tree build + candidate query
         for (const auto& l : ctx.candidates.list) found += static_cast<std::int64_t>(l.size());
     }
     st.SetItemsProcessed(st.iterations() * found);
+}
+
+// The neighbour stage while particles are appended (an inlet, outlets): each iteration appends
+// range(2) particles at random places of the still box, then runs the neighbour stage, which
+// extends the kept lists in place (range(3) = 1; a rebuild once the appended ones exceed 5 %) or
+// rebuilds every list (range(3) = 0, what every append cost before commit 5bc84a2). items = stages.
+void BM_neighbours_appending(benchmark::State& st) {
+    auto ctx = box_3d(st);
+    ctx.sort_interval = 0;  // isolate the appends (the jet sorts every 16 steps)
+    ctx.reuse_neighbours = st.range(3) != 0;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const std::uint64_t rebuilds_before = ctx.timers.neighbour_rebuilds;
+    for (auto _ : st) {
+        st.PauseTiming();
+        for (std::int64_t k = 0; k < st.range(2); ++k) {
+            Vec<3> x;
+            for (int j = 0; j < 3; ++j) x[j] = ctx.box.lo[j] + u01(rng) * (ctx.box.hi[j] - ctx.box.lo[j]);
+            const auto& p = ctx.parts;
+            ctx.parts.append(x, Vec<3>::Zero(), p.m[0], p.rho[0], p.p[0], p.e[0], p.h[0], p.size(), ParticleKind::fluid);
+        }
+        st.ResumeTiming();
+        ctx.stage_neighbours();
+    }
+    st.SetItemsProcessed(st.iterations());
+    st.counters["rebuilds"] = static_cast<double>(ctx.timers.neighbour_rebuilds - rebuilds_before);
+    st.counters["appended"] = static_cast<double>(st.iterations() * st.range(2));
 }
 
 void BM_density(benchmark::State& st) {  // summation density with the h iteration, from a fresh query
@@ -127,6 +155,12 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_kdtree_build)->Apply(sizes);
 BENCHMARK(BM_neighbour_query)->Apply(sizes);
+BENCHMARK(BM_neighbours_appending)
+    ->ArgsProduct({{46}, {0}, {10, 100}, {0, 1}})
+    ->ArgNames({"side", "jump", "appended", "kept"})
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_density)->Apply(sizes);
 BENCHMARK(BM_interaction_lists)->Apply(sizes);
 BENCHMARK(BM_pair_forces<SchemeKind::sph, 1>)->Apply(sizes);
