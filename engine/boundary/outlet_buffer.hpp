@@ -169,9 +169,9 @@ struct OutletBuffer {
         }
         // The compaction changes indices (Particles::generation: the lists are rebuilt); appends
         // extend the lists, and a change of kind keeps them valid, as every stage reads the kinds
-        // afresh. A ghost
-        // beyond the buffer touches no fluid, so they are deleted in batches, not one rebuild
-        // each: when they exceed 1/256 of the particles (a rule on the state, so a restart repeats it).
+        // afresh. A ghost beyond the buffer touches no fluid, so they are deleted in batches, not
+        // one rebuild each: when they exceed 1/256 of the particles (a rule on the state, so a
+        // restart repeats it).
         if (nremove * 256 > n) {
             remove.resize(p.size(), 0);
             p.compact(remove);
