@@ -25,6 +25,15 @@ rsph::io::Params jet_params(const std::vector<std::string>& sets) {
                                  });
 }
 
+// Bitwise the same particles, in the same order: ids, positions, velocities, energies, densities.
+void check_same_particles(const rsph::Particles<3>& a, const rsph::Particles<3>& b) {
+    CHECK(a.id == b.id);  // the new ids too
+    CHECK(a.x == b.x);
+    CHECK(a.v == b.v);
+    CHECK(a.e == b.e);
+    CHECK(a.rho == b.rho);
+}
+
 }  // namespace
 
 TEST_CASE("free jet: a box of ambient air with outlets and no jet stays at rest") {
@@ -111,11 +120,7 @@ TEST_CASE("free jet: a run continued from its checkpoint is bitwise the uninterr
     REQUIRE(a.failure.empty());
     REQUIRE(b.failure.empty());
     CHECK(a.steps == b.steps);
-    CHECK(a.final_state.id == b.final_state.id);
-    CHECK(a.final_state.x == b.final_state.x);
-    CHECK(a.final_state.v == b.final_state.v);
-    CHECK(a.final_state.e == b.final_state.e);
-    CHECK(a.final_state.rho == b.final_state.rho);
+    check_same_particles(a.final_state, b.final_state);
     CHECK(a.injected == b.injected);
     REQUIRE(a.front.size() == b.front.size());
     for (std::size_t k = 0; k < a.front.size(); ++k) CHECK(a.front[k].front == b.front[k].front);
@@ -148,11 +153,7 @@ TEST_CASE("free jet: bitwise the same on 1 and 2 threads while particles enter")
     CHECK(one.steps == two.steps);
     CHECK(one.injected == two.injected);
     CHECK(one.removed == two.removed);
-    CHECK(one.final_state.id == two.final_state.id);  // the new ids too
-    CHECK(one.final_state.x == two.final_state.x);
-    CHECK(one.final_state.v == two.final_state.v);
-    CHECK(one.final_state.e == two.final_state.e);
-    CHECK(one.final_state.rho == two.final_state.rho);
+    check_same_particles(one.final_state, two.final_state);
     CHECK(one.final_state.h == two.final_state.h);
 }
 
@@ -176,10 +177,6 @@ TEST_CASE("free jet: lists extended in place for appended particles give bitwise
     CHECK(kept.injected == fresh.injected);
     CHECK(kept.entered == fresh.entered);
     CHECK(kept.removed == fresh.removed);
-    CHECK(kept.final_state.id == fresh.final_state.id);
-    CHECK(kept.final_state.x == fresh.final_state.x);
-    CHECK(kept.final_state.v == fresh.final_state.v);
-    CHECK(kept.final_state.e == fresh.final_state.e);
-    CHECK(kept.final_state.rho == fresh.final_state.rho);
+    check_same_particles(kept.final_state, fresh.final_state);
     CHECK(kept.final_state.h == fresh.final_state.h);
 }
