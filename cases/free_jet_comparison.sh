@@ -11,6 +11,9 @@
 # RSPH_COMPARISON_STAGES="1.5 3" takes every run to 1.5 s before any goes on to 3 s, so that the
 # first comparison time is complete hours earlier (a run continued from its checkpoint is bitwise
 # the straight one). RSPH_BINARY runs another build (a run continues bitwise only on its own).
+# RSPH_COMPARISON_RECORD=DIR records every run that reaches t_end in DIR/<run>
+# (cases/free_jet_record.py: its summary, front table and slabs, a few hundred kB), so that a
+# comparison longer than a sitting can be assembled in git run by run and plotted from DIR.
 # Each run appends its progress lines to OUT_DIR.<run>.log (`tail -f` it to follow a long run);
 # cases/free_jet_status.py OUT_DIR tells where each stands.
 set -euo pipefail
@@ -66,6 +69,9 @@ for stage in ${RSPH_COMPARISON_STAGES:-$t_end}; do
     # shellcheck disable=SC2086
     "$rsph" run "$case" --progress-every 100 --out "$out/$v" "${resume[@]}" ${sets[$v]} --set t_end="$stage" \
       >> "$out.$v.log" 2>&1 || { tail -n 20 "$out.$v.log" >&2; exit 3; }
+    if [ -n "${RSPH_COMPARISON_RECORD:-}" ] && finished "$out/$v"; then
+      /usr/bin/python3 "$root/cases/free_jet_record.py" "$out/$v" "$RSPH_COMPARISON_RECORD/$v"
+    fi
   done
 done
 echo "wall time: $(( $(date +%s) - start )) s (this invocation)"

@@ -1,18 +1,21 @@
 #!/usr/bin/python3
 """Jet-front table and front views of the free-jet comparison (Figs. 12-13).
 
-usage: plot_free_jet.py OUT_DIR RUN [RUN ...]   (RUN: a folder under OUT_DIR written by rsph run)
+usage: plot_free_jet.py OUT_DIR RUN [RUN ...]   (RUN: a folder under OUT_DIR written by rsph run,
+                                                or recorded from one by free_jet_record.py)
 Prints the Markdown table of jet-front distances (jet_front.csv of each run) and writes
 OUT_DIR/free_jet_slices.png: the slab -9 m < y < 9 m seen from the front at the paper's times
-1.5 s and 3.0 s where the runs have snapshots there, else at the last two output times; jet gas
+1.5 s and 3.0 s where every run has them, else at the last two output times they share; jet gas
 (Origin 1) red, ambient blue; the view ends at 1.5 times the highest jet gas.
 """
 import csv
 import glob
+import json
 import os
 import sys
 
 import h5py
+import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -31,33 +34,60 @@ for k, t in enumerate(times, start=1):
     cells = [f"{float(fronts[r][k]['jet_front']):.1f}" for r in runs]
     print(f"| {float(t):g} | " + " | ".join(cells) + f" | {float(fronts[runs[0]][k]['momentum_estimate']):.1f} |")
 
-def snapshot_time(path):
-    with h5py.File(path, "r") as f:
-        return float(f["Header"].attrs["Time"])
+for r in runs:  # where each run comes from: runs assembled over sittings may come from several builds
+    try:
+        with open(os.path.join(out, r, "summary.json")) as f:
+            s = json.load(f)
+    except (OSError, ValueError):
+        continue
+    print(f"{r}: t = {s['time']:g} s, {s['steps']} steps, {s.get('wall_seconds_total', s['wall_seconds']):,.0f} s of "
+          f"wall time on {s['threads']} threads, {s.get('particles', {}).get('max', '?')} particles at most, "
+          f"build {s.get('build_id', '?')}")
 
 
-snaps = sorted(glob.glob(os.path.join(out, runs[0], "snapshot_*.h5")))
-paper = [s for s in snaps if any(abs(snapshot_time(s) - t) < 1e-9 for t in (1.5, 3.0))]
-shown = paper if len(paper) == 2 else snaps[-2:]
-panels = {}  # (snapshot, run) -> (x, origin, time)
-for snap in shown:
-    for r in runs:
-        with h5py.File(os.path.join(out, r, os.path.basename(snap)), "r") as f:
-            panels[snap, r] = (f["PartType0/Coordinates"][:], f["PartType0/Origin"][:], float(f["Header"].attrs["Time"]))
+def slabs(d):
+    """time -> loader of (x, z, origin) in the slab -9 m < y < 9 m, from snapshots or slab_*.npz."""
+    found = {}
+    for path in glob.glob(os.path.join(d, "snapshot_*.h5")):
+        with h5py.File(path, "r") as f:
+            t = float(f["Header"].attrs["Time"])
+
+        def load(path=path):
+            with h5py.File(path, "r") as f:
+                x, o = f["PartType0/Coordinates"][:], f["PartType0/Origin"][:]
+            keep = (x[:, 1] > -9.0) & (x[:, 1] < 9.0)
+            return x[keep, 0], x[keep, 2], o[keep]
+        found[t] = load
+    for path in glob.glob(os.path.join(d, "slab_*.npz")):
+        def load(path=path):
+            with np.load(path) as f:
+                return f["x"], f["z"], f["origin"]
+        with np.load(path) as f:
+            found.setdefault(float(f["time"]), load)
+    return found
+
+
+frames = {r: slabs(os.path.join(out, r)) for r in runs}
+common = sorted(set.intersection(*(set(f) for f in frames.values())))
+paper = [t for t in common if any(abs(t - p) < 1e-9 for p in (1.5, 3.0))]
+shown = paper if len(paper) == 2 else common[-2:]
+if not shown:
+    sys.exit("plot_free_jet.py: the runs share no snapshot time: no figure")
+panels = {(t, r): frames[r][t]() + (t,) for t in shown for r in runs}  # -> (x, z, origin, time)
 # Show the box up to 1.5 times the highest jet gas (in steps of 50 m), not the empty top of a tall box.
-top = max(x[:, 2].max() for x, _, _ in panels.values())
-jet_top = max((x[o == 1, 2].max() for x, o, _ in panels.values() if (o == 1).any()), default=top)
+top = max(z.max() for _, z, _, _ in panels.values())
+jet_top = max((z[o == 1].max() for _, z, o, _ in panels.values() if (o == 1).any()), default=top)
 z_hi = min(top, 50.0 * (int(1.5 * jet_top / 50.0) + 1))
 fig, axes = plt.subplots(len(shown), len(runs), figsize=(3.2 * len(runs), 1.0 + 4.5 * len(shown) * min(1.0, z_hi / 200.0)),
                          squeeze=False)
-for row, snap in enumerate(shown):
+for row, time in enumerate(shown):
     for col, r in enumerate(runs):
         ax = axes[row][col]
-        x, o, t = panels[snap, r]
-        slab = (x[:, 1] > -9.0) & (x[:, 1] < 9.0) & (x[:, 2] <= z_hi)
+        x, z, o, t = panels[time, r]
+        below = z <= z_hi
         for origin, colour in ((0, "tab:blue"), (1, "tab:red")):
-            s = slab & (o == origin)
-            ax.scatter(x[s, 0], x[s, 2], s=2, c=colour, linewidths=0)
+            s = below & (o == origin)
+            ax.scatter(x[s], z[s], s=2, c=colour, linewidths=0)
         ax.set_aspect("equal")
         ax.set_ylim(-0.02 * z_hi, z_hi)
         ax.set_title(f"{r}, t = {t:g} s", fontsize=9)

@@ -46,6 +46,11 @@ endforeach()
 add_test(NAME free_jet_cli_bitwise COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/compare_snapshots.py
          ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_1_threads ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_2_threads)
 set_tests_properties(free_jet_cli_bitwise PROPERTIES FIXTURES_REQUIRED "free_jet_cli_1;free_jet_cli_2")
+# A finished run recorded for a comparison assembled over sittings (cases/free_jet_record.py)
+# keeps every snapshot's slab and gives the same table; an unfinished one is refused.
+add_test(NAME free_jet_record COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_free_jet_record.py
+         ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_1_threads)
+set_tests_properties(free_jet_record PROPERTIES FIXTURES_REQUIRED free_jet_cli_1)
 # The L1 split by waves (cases/error_regions.py) adds up to the engine's L1 with an exact solution of its own.
 add_test(NAME error_regions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/error_regions.py --check
          ${CMAKE_CURRENT_BINARY_DIR}/client_run)

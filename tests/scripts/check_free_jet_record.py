@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""A recorded free-jet run (cases/free_jet_record.py) holds the run's slab of every snapshot, and
+plot_free_jet.py gives the same table from it as from the run folder; an unfinished run is refused
+and leaves nothing behind.  usage: check_free_jet_record.py RUN_DIR"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+cases = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
+run = sys.argv[1]
+work = tempfile.mkdtemp()
+try:
+    shutil.copytree(run, os.path.join(work, "run"))
+    rec = os.path.join(work, "recorded")
+    subprocess.run([sys.executable, os.path.join(cases, "free_jet_record.py"), run, rec], check=True)
+    snaps = sorted(p for p in os.listdir(run) if p.startswith("snapshot_") and p.endswith(".h5"))
+    assert len(snaps) >= 2, snaps
+    for snap in snaps:
+        with h5py.File(os.path.join(run, snap), "r") as f:
+            t = float(f["Header"].attrs["Time"])
+            x, o = f["PartType0/Coordinates"][:], f["PartType0/Origin"][:]
+        keep = np.abs(x[:, 1]) < 9.0
+        with np.load(os.path.join(rec, f"slab_{t:g}.npz")) as r:
+            assert float(r["time"]) == t
+            assert np.array_equal(r["x"], x[keep, 0].astype(np.float32)), snap
+            assert np.array_equal(r["z"], x[keep, 2].astype(np.float32)), snap
+            assert np.array_equal(r["origin"], o[keep]), snap
+            last_has_jet = bool((r["origin"] == 1).any())
+    assert last_has_jet, "no jet gas in the last slab"
+    table = subprocess.run([sys.executable, os.path.join(cases, "plot_free_jet.py"), work, "run", "recorded"],
+                           check=True, capture_output=True, text=True).stdout
+    rows = [line.split("|")[1:-1] for line in table.splitlines() if line.startswith("| 0")]
+    assert rows and all(r[1] == r[2] for r in rows), table
+    assert os.path.getsize(os.path.join(work, "free_jet_slices.png")) > 10000
+    # An unfinished run (here: its summary says failed) is refused with nothing written.
+    with open(os.path.join(work, "run", "summary.json")) as f:
+        s = json.load(f)
+    s["status"] = "failed"
+    with open(os.path.join(work, "run", "summary.json"), "w") as f:
+        json.dump(s, f)
+    bad = subprocess.run([sys.executable, os.path.join(cases, "free_jet_record.py"), os.path.join(work, "run"),
+                          os.path.join(work, "bad")], capture_output=True, text=True)
+    assert bad.returncode != 0 and "did not finish" in bad.stderr, bad.stderr
+    assert not os.path.exists(os.path.join(work, "bad")) and not os.path.exists(os.path.join(work, "bad.tmp"))
+    print(f"recorded run checked: {len(snaps)} slabs, {len(rows)} table rows equal")
+finally:
+    shutil.rmtree(work)
