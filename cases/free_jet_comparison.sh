@@ -12,8 +12,9 @@
 # first comparison time is complete hours earlier (a run continued from its checkpoint is bitwise
 # the straight one). RSPH_BINARY runs another build (a run continues bitwise only on its own).
 # RSPH_COMPARISON_RECORD=DIR records every run that reaches t_end in DIR/<run>
-# (cases/free_jet_record.py: its summary, front table and slabs, a few hundred kB), so that a
-# comparison longer than a sitting can be assembled in git run by run and plotted from DIR.
+# (cases/free_jet_record.py: its summary, front table and slabs, a few hundred kB), skips the runs
+# DIR already holds and plots from DIR, so that a comparison longer than a sitting can be
+# assembled in git run by run (cases/results/free_jet for cases/free_jet.yaml).
 # Each run appends its progress lines to OUT_DIR.<run>.log (`tail -f` it to follow a long run);
 # cases/free_jet_status.py OUT_DIR tells where each stands.
 set -euo pipefail
@@ -59,21 +60,25 @@ sys.exit(0 if 0 < s <= t and abs(k * i - s) <= 1e-9 * s else 1)' "$stage" "${int
 done
 start=$(date +%s)
 mkdir -p "$out"
+rec="${RSPH_COMPARISON_RECORD:-}"
 for stage in ${RSPH_COMPARISON_STAGES:-$t_end}; do
   for v in ${RSPH_COMPARISON_ONLY:-${order[@]}}; do
-    if reached "$out/$v" "$stage"; then echo "$v: at t = $stage s"; continue; fi
-    resume=()
-    if [ -f "$out/$v/checkpoint.bin" ]; then resume=(--restart "$out/$v"); echo "$v: continuing from its checkpoint to t = $stage s"
-    else echo "$v: starting, to t = $stage s"; fi
-    echo "$v: progress (simulated time, step, particles, ETA) every 100 steps in $out.$v.log"
-    # shellcheck disable=SC2086
-    "$rsph" run "$case" --progress-every 100 --out "$out/$v" "${resume[@]}" ${sets[$v]} --set t_end="$stage" \
-      >> "$out.$v.log" 2>&1 || { tail -n 20 "$out.$v.log" >&2; exit 3; }
-    if [ -n "${RSPH_COMPARISON_RECORD:-}" ] && finished "$out/$v"; then
-      /usr/bin/python3 "$root/cases/free_jet_record.py" "$out/$v" "$RSPH_COMPARISON_RECORD/$v"
+    if [ -n "$rec" ] && finished "$rec/$v"; then echo "$v: recorded in $rec"; continue; fi
+    if reached "$out/$v" "$stage"; then
+      echo "$v: at t = $stage s"
+    else
+      resume=()
+      if [ -f "$out/$v/checkpoint.bin" ]; then resume=(--restart "$out/$v"); echo "$v: continuing from its checkpoint to t = $stage s"
+      else echo "$v: starting, to t = $stage s"; fi
+      echo "$v: progress (simulated time, step, particles, ETA) every 100 steps in $out.$v.log"
+      # shellcheck disable=SC2086
+      "$rsph" run "$case" --progress-every 100 --out "$out/$v" "${resume[@]}" ${sets[$v]} --set t_end="$stage" \
+        >> "$out.$v.log" 2>&1 || { tail -n 20 "$out.$v.log" >&2; exit 3; }
     fi
+    if [ -n "$rec" ] && finished "$out/$v"; then /usr/bin/python3 "$root/cases/free_jet_record.py" "$out/$v" "$rec/$v"; fi
   done
 done
 echo "wall time: $(( $(date +%s) - start )) s (this invocation)"
-for v in "${order[@]}"; do finished "$out/$v" || { echo "not all runs are complete: no table yet"; exit 0; }; done
-/usr/bin/python3 "$root/cases/plot_free_jet.py" "$out" "${order[@]}"
+done_in="${rec:-$out}"
+for v in "${order[@]}"; do finished "$done_in/$v" || { echo "not all runs are complete in $done_in: no table yet"; exit 0; }; done
+/usr/bin/python3 "$root/cases/plot_free_jet.py" "$done_in" "${order[@]}"
