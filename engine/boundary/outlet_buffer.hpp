@@ -14,8 +14,13 @@
 //   stays put;
 // - exchange, after every step: fluid that leaves the box becomes a ghost where it is; a ghost
 //   that enters the box becomes fluid, and a new ghost takes its place `depth` further out in the
-//   same column; ghosts more than `depth` outside are deleted, in batches. All in index order,
-//   in one compaction pass, so the result does not depend on the thread count.
+//   same column, unless a ghost already sits within half a spacing of that point; ghosts more
+//   than `depth` outside are deleted, in batches. All in index order, in one compaction pass, so
+//   the result does not depend on the thread count. Why the "unless": gas that crosses a face
+//   back and forth (out as a ghost, back in as fluid) would otherwise leave a new ghost at the
+//   same far point on every return; such ghosts coincide, move as one and enter as a clump of
+//   coincident gas that no pressure can part (the default free jet's GSPH run blew up that way
+//   at t = 2.71 s, with 15 particles within 3 cm at a side face).
 // Gas at rest stays at rest (the ghosts then hold the ambient state) and a uniform flow through
 // the box stays uniform (tests/validation/test_outlet.cpp).
 #include <algorithm>
@@ -23,6 +28,8 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "core/box.hpp"
@@ -116,6 +123,39 @@ struct OutletBuffer {
 
     struct Counts {
         std::uint64_t entered = 0, left = 0;  // fluid particles that came in / went out
+        std::uint64_t not_refilled = 0;       // entries whose new ghost would have sat on another
+    };
+
+    // The outlet ghosts by lattice cell, to ask whether one sits near a point (built on demand).
+    struct GhostCells {
+        double spacing;
+        std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
+        std::uint64_t key(const std::array<std::int64_t, D>& c) const {
+            std::uint64_t k = 0;
+            for (int d = 0; d < D; ++d) k = k * 0x100000001b3ULL ^ static_cast<std::uint64_t>(c[d] + (1LL << 40));
+            return k;
+        }
+        std::array<std::int64_t, D> cell(const Vec<D>& x) const {
+            std::array<std::int64_t, D> c{};
+            for (int d = 0; d < D; ++d) c[d] = static_cast<std::int64_t>(std::floor(x[d] / spacing));
+            return c;
+        }
+        void insert(const Vec<D>& x, std::size_t i) { cells[key(cell(x))].push_back(i); }
+        // Whether a ghost lies closer than r (<= spacing) to x.
+        bool any_within(const Particles<D>& p, const Vec<D>& x, double r) const {
+            const auto c0 = cell(x);
+            std::array<std::int64_t, D> c{};
+            for (int m = 0; m < ipow3(); ++m) {
+                int rest = m;
+                for (int d = 0; d < D; ++d, rest /= 3) c[d] = c0[d] + rest % 3 - 1;
+                const auto it = cells.find(key(c));
+                if (it == cells.end()) continue;
+                for (const std::size_t j : it->second)
+                    if (p.kind[j] == ParticleKind::outlet && (p.x[j] - x).norm() < r) return true;
+            }
+            return false;
+        }
+        static constexpr int ipow3() { int r = 1; for (int d = 0; d < D; ++d) r *= 3; return r; }
     };
 
     // After a step: the exchanges between fluid and buffer. New ghosts get ids from next_id.
@@ -124,10 +164,20 @@ struct OutletBuffer {
         const std::size_t n = p.size();
         std::vector<std::uint8_t> remove(n, 0);
         std::size_t nremove = 0;
+        std::optional<GhostCells> ghosts;  // every particle that is an outlet ghost at the time of asking
+        auto ghost_cells = [&]() -> GhostCells& {
+            if (!ghosts) {
+                ghosts.emplace(GhostCells{spacing, {}});
+                for (std::size_t j = 0; j < n; ++j)
+                    if (p.kind[j] == ParticleKind::outlet) ghosts->insert(p.x[j], j);
+            }
+            return *ghosts;
+        };
         for (std::size_t i = 0; i < n; ++i) {
             if (p.kind[i] == ParticleKind::fluid) {
                 if (beyond_any(p.x[i])) {
                     p.kind[i] = ParticleKind::outlet;
+                    if (ghosts) ghosts->insert(p.x[i], i);
                     const int k = face_axis(p.x[i]);
                     p.vhalf[i] = Vec<D>::Zero();
                     if (k >= 0) p.vhalf[i][k] = p.v[i][k];
@@ -155,11 +205,16 @@ struct OutletBuffer {
                 p.kind[i] = ParticleKind::fluid;
                 p.origin[i] = 0;
                 p.vhalf[i] = p.v[i];
+                ++counts.entered;
+                if (ghost_cells().any_within(p, x, 0.5 * spacing)) {
+                    ++counts.not_refilled;
+                    continue;
+                }
                 const double rho = p.rho[i], pr = p.p[i], e = p.e[i], h = p.h[i], c = p.c[i];
                 const std::size_t k = p.append(x, v, ambient_mass(x), rho, pr, e, h, next_id++, ParticleKind::outlet, 0);
                 p.c[k] = c;
                 p.vhalf[k] = motion;
-                ++counts.entered;
+                ghost_cells().insert(x, k);
                 continue;
             }
             if (distance_outside(p.x[i]) > depth()) {

@@ -166,3 +166,56 @@ TEST_CASE("outlets: like an open pipe end, an outlet reflects sound with the opp
     MESSAGE("frozen ghosts: reflected pulse " << frozen.dp_near);
     CHECK(frozen.dp_near > 0.3 * 0.01);
 }
+
+// Gas that crosses an outlet face back and forth must not leave a new ghost at the same far
+// point on every return: those ghosts would coincide, move as one and enter as a clump of
+// coincident gas (the default free jet's GSPH run blew up so at t = 2.71 s). The first return
+// refills the column a buffer depth out; later returns find that ghost there and add none.
+TEST_CASE("outlets: gas crossing a face back and forth adds one ghost, not one per crossing") {
+    rsph::OutletBuffer<2> out;
+    out.box.lo = rsph::Vec<2>(0.0, 0.0);
+    out.box.hi = rsph::Vec<2>(10.0, 10.0);
+    out.open[0][1] = true;  // the face x = 10 is an outlet
+    out.spacing = 1.0;
+    out.layers = 4;
+    out.ambient_pressure = [](const rsph::Vec<2>&) { return 1.0; };
+    out.ambient_mass = [](const rsph::Vec<2>&) { return 1.0; };
+    rsph::Particles<2> p;
+    std::uint64_t next_id = 1;
+    const auto gas = p.append(rsph::Vec<2>(9.99, 5.5), rsph::Vec<2>(1.0, 0.0), 1.0, 1.0, 1.0, 2.5, 1.2, next_id++,
+                              rsph::ParticleKind::fluid);
+    auto ghosts = [&] {
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) k += p.kind[i] == rsph::ParticleKind::outlet;
+        return k;
+    };
+    std::uint64_t entered = 0, not_refilled = 0;
+    for (int crossing = 0; crossing < 10; ++crossing) {
+        p.x[gas][0] = 10.01 + 0.001 * crossing;  // out: a ghost where it is
+        auto c = out.exchange(p, next_id);
+        CHECK(p.kind[gas] == rsph::ParticleKind::outlet);
+        CHECK(c.left == 1);
+        p.x[gas][0] = 9.99 - 0.001 * crossing;  // back in: gas again
+        c = out.exchange(p, next_id);
+        CHECK(p.kind[gas] == rsph::ParticleKind::fluid);
+        entered += c.entered;
+        not_refilled += c.not_refilled;
+    }
+    CHECK(entered == 10);
+    CHECK(not_refilled == 9);
+    REQUIRE(ghosts() == 1);  // the one refill, a buffer depth beyond the first return
+    CHECK(p.x[p.size() - 1][0] == doctest::Approx(13.99));
+    CHECK(p.x[p.size() - 1][1] == 5.5);
+    // A ghost that enters where the column beyond it is a lattice (the next ghost a spacing out)
+    // is refilled as before.
+    const auto g = p.append(rsph::Vec<2>(9.995, 2.5), rsph::Vec<2>(-1.0, 0.0), 1.0, 1.0, 1.0, 2.5, 1.2, next_id++,
+                            rsph::ParticleKind::outlet);
+    for (int layer = 1; layer < out.layers; ++layer)
+        p.append(rsph::Vec<2>(9.995 + layer, 2.5), rsph::Vec<2>(-1.0, 0.0), 1.0, 1.0, 1.0, 2.5, 1.2, next_id++,
+                 rsph::ParticleKind::outlet);
+    const auto c = out.exchange(p, next_id);
+    CHECK(p.kind[g] == rsph::ParticleKind::fluid);
+    CHECK(c.entered == 1);
+    CHECK(c.not_refilled == 0);
+    CHECK(p.x[p.size() - 1][0] == doctest::Approx(13.995));
+}
