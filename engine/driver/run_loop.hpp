@@ -29,13 +29,17 @@ struct NoCheckpoint {
     void operator()(C&, P&) const {}
 };
 
-// The first fluid particle whose state is non-finite or non-physical, or size() if none.
+// The first fluid particle whose state is non-finite or non-physical, or size() if none. h is
+// checked after every step too: its prediction (stages/density.hpp) goes below zero first where
+// particles collapse onto each other, a step before positions turn NaN, and names the culprit
+// rather than a neighbour it poisons.
 template <int D>
 std::size_t first_bad_particle(const Particles<D>& p, bool check_density) {
     return parallel_find_first(p.size(), [&](std::size_t i) {
         if (p.kind[i] != ParticleKind::fluid) return false;
         if (!p.x[i].allFinite() || !p.v[i].allFinite() || !std::isfinite(p.e[i]) || !(p.e[i] > 0.0)) return true;
-        return check_density && (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0) || !std::isfinite(p.h[i]));
+        if (!std::isfinite(p.h[i]) || !(p.h[i] > 0.0)) return true;
+        return check_density && (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0));
     });
 }
 

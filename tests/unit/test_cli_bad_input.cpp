@@ -243,3 +243,49 @@ TEST_CASE("cli: --help lists every key with its default") {
     }
     CHECK_FALSE(fs::exists(tmp.path / "out"));
 }
+
+// Test 2 of Table 1 with SPH and no viscosity at cfl = 1 drives e below zero behind the shock
+// (step 1692, t = 0.058, particle id 153 on this build): the run stops at that step, names it and
+// the particle, exits 3 and keeps the snapshots written before, the last good one included.
+TEST_CASE("cli: a run whose state turns non-physical stops, names the step and particle, keeps its snapshots") {
+    TempDir tmp;
+    const fs::path file = tmp.path / "unstable.yaml";
+    const fs::path out = tmp.path / "result";
+    write(file, R"(case: shock_tube
+left:  {rho: 1.0, p: 1.0, v: 0}
+right: {rho: 0.5, p: 0.2, v: 0}
+x_min: -0.4
+x_max: 0.4
+mass: 0.003
+t_end: 0.2
+scheme: sph
+sph: {alpha: 0, beta: 0}
+cfl: 1.0
+output.interval: 0.02
+)");
+    const Result r = run_rsph(tmp.path, "run '" + file.string() + "' --out '" + out.string() + "' --quiet");
+    CAPTURE(r.err);
+    CHECK(r.code == 3);
+    const auto err = lines_of(r.err);
+    REQUIRE(!err.empty());
+    CHECK(err[0].find(file.string()) != std::string::npos);
+    CHECK(err[0].find("state turned non-physical at step ") != std::string::npos);
+    CHECK(err[0].find("particle id ") != std::string::npos);
+    CHECK(err[0].find("e = -") != std::string::npos);
+    // t = 0, 0.02 and 0.04 were written before the failure at t ~ 0.058; nothing after, nothing temporary
+    for (const char* s : {"snapshot_0000.h5", "snapshot_0001.h5", "snapshot_0002.h5"})
+        CHECK(fs::is_regular_file(out / s));
+    std::size_t snapshots = 0, tmp_files = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+        const std::string name = e.path().filename().string();
+        snapshots += name.rfind("snapshot_", 0) == 0 && e.path().extension() == ".h5";
+        tmp_files += name.find(".tmp") != std::string::npos;
+    }
+    CHECK(snapshots == 3);
+    CHECK(tmp_files == 0);
+    REQUIRE(fs::is_regular_file(out / "summary.json"));
+    const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+    CHECK(summary.at("status") == "failed");
+    CHECK(summary.at("failure").get<std::string>() == err[0].substr(err[0].find("state turned")));
+    CHECK(summary.at("time").get<double>() < 0.2);
+}
