@@ -22,6 +22,7 @@ struct JetBoundaries {
     int layers = 4;
     std::uint64_t next_id = 0;
     std::uint64_t injected = 0, removed = 0, entered = 0;  // removed: gas that left through the outlets
+    std::uint64_t not_refilled = 0;  // entries whose refill ghost would have sat on another (outlet_buffer.hpp)
     OutletBuffer<3> outlets;
 
     void operator()(Particles<3>& p) {
@@ -51,6 +52,7 @@ struct JetBoundaries {
         const auto counts = outlets.exchange(p, next_id);
         removed += counts.left;
         entered += counts.entered;
+        not_refilled += counts.not_refilled;
     }
 };
 

@@ -59,7 +59,8 @@ nlohmann::json summary(const io::Params& params, const FreeJetResult& r, const F
     std::size_t fluid = 0;
     for (auto k : r.final_state.kind) fluid += k == ParticleKind::fluid;
     j["particles"] = {{"max", r.max_particles}, {"final", r.final_state.size()}, {"final_fluid", fluid},
-                      {"injected", r.injected}, {"removed", r.removed}, {"entered", r.entered}};
+                      {"injected", r.injected}, {"removed", r.removed}, {"entered", r.entered},
+                      {"not_refilled", r.not_refilled}};
     const double area = std::numbers::pi * r.setup.nozzle_radius * r.setup.nozzle_radius;
     j["inlet_mass_flux"] = {{"measured", r.inlet_mass_flux},
                             {"rho_v_pi_r2", r.setup.jet_rho() * r.setup.nozzle_speed * area}};
@@ -107,6 +108,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         bc.injected = meta.at("injected").get<std::uint64_t>();
         bc.removed = meta.at("removed").get<std::uint64_t>();
         bc.entered = meta.at("entered").get<std::uint64_t>();
+        bc.not_refilled = meta.value("not_refilled", std::uint64_t{0});  // absent from older checkpoints
         max_particles = meta.at("max_particles").get<std::size_t>();
         csv.str("");
         csv << meta.at("csv").get<std::string>();
@@ -150,6 +152,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         meta["injected"] = bc.injected;
         meta["removed"] = bc.removed;
         meta["entered"] = bc.entered;
+        meta["not_refilled"] = bc.not_refilled;
         meta["max_particles"] = max_particles;
         meta["csv"] = csv.str();
         meta["front"] = nlohmann::json::array();
@@ -173,6 +176,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     res.injected = bc.injected;
     res.removed = bc.removed;
     res.entered = bc.entered;
+    res.not_refilled = bc.not_refilled;
     res.max_particles = max_particles;
     const double m_jet = res.setup.jet_rho() * std::pow(res.setup.spacing, 3);
     res.inlet_mass_flux = res.time > 0.0 ? static_cast<double>(bc.injected) * m_jet / res.time : 0.0;

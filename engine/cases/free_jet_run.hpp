@@ -25,6 +25,7 @@ struct FreeJetResult {
     std::vector<JetFrontSample> front;
     std::uint64_t steps = 0, injected = 0, removed = 0;
     std::uint64_t entered = 0;  // ambient gas that came in through the outlets
+    std::uint64_t not_refilled = 0;  // of those, entries that left no new ghost (one sat there already)
     std::size_t max_particles = 0;
     double time = 0.0, wall_seconds = 0.0, updates_per_second = 0.0;
     double wall_seconds_before = 0.0;  // of the runs this one continues (--restart), up to their checkpoint

@@ -122,6 +122,9 @@ TEST_CASE("free jet: a run continued from its checkpoint is bitwise the uninterr
     CHECK(a.steps == b.steps);
     check_same_particles(a.final_state, b.final_state);
     CHECK(a.injected == b.injected);
+    CHECK(a.removed == b.removed);
+    CHECK(a.entered == b.entered);
+    CHECK(a.not_refilled == b.not_refilled);
     REQUIRE(a.front.size() == b.front.size());
     for (std::size_t k = 0; k < a.front.size(); ++k) CHECK(a.front[k].front == b.front[k].front);
     // both folders hold the same snapshot series
@@ -176,6 +179,7 @@ TEST_CASE("free jet: lists extended in place for appended particles give bitwise
     CHECK(kept.steps == fresh.steps);
     CHECK(kept.injected == fresh.injected);
     CHECK(kept.entered == fresh.entered);
+    CHECK(kept.not_refilled == fresh.not_refilled);
     CHECK(kept.removed == fresh.removed);
     check_same_particles(kept.final_state, fresh.final_state);
     CHECK(kept.final_state.h == fresh.final_state.h);
