@@ -89,7 +89,7 @@ struct StepContext {
     NeighbourCandidates candidates;  // ascending candidate lists; every interacting pair is in both after the pairs stage
     NeighbourStats neighbour_stats;
     std::vector<double> vsig;  // per-particle signal speed, from the pairs stage
-    PairForceWork pair_work;   // scratch of the pair-force stage
+    PairForceWork<D> pair_work;  // scratch of the pair-force stage
     PrimitiveGradients<D> gradients;  // GSPH order 2 only
     DensityDiagnostics density_diag;   // of the last density stage
     DensityDiagnostics density_total;  // summed over the run (max for iterations)

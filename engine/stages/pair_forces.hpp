@@ -127,10 +127,28 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfi
     return out;
 }
 
+// What the pair-force stage reads of a partner, packed into two cache lines per particle and
+// rebuilt at the start of the stage. The partner loop otherwise waits on loads from about ten
+// separate arrays per partner (bench/RESULTS.md, "Profile"). Copies only: the results are bitwise
+// those computed from the arrays.
+template <int D>
+struct alignas(64) PartnerState {
+    Vec<D> x;
+    double h, rho, p;
+    Vec<D> v;
+    double inv_h, k;         // KernelTerm (GSPH, RSPH)
+    double sqrt_rho, c2, c;  // riemann::WaveInputs where the pair states are the particle states; SPH: c only
+    std::uint64_t id;
+    ParticleKind kind;
+
+    bool fluid() const { return kind == ParticleKind::fluid; }
+};
+static_assert(sizeof(PartnerState<3>) == 128 && sizeof(PartnerState<2>) == 128 && sizeof(PartnerState<1>) == 128);
+
 // Scratch space of the pair-force stage, kept between steps.
+template <int D>
 struct PairForceWork {
-    std::vector<riemann::WaveInputs> waves;
-    std::vector<KernelTerm> terms;
+    std::vector<PartnerState<D>> partners;
 };
 
 // Particles per block of the pair-once evaluation: large enough that most pairs fall inside one
@@ -174,16 +192,11 @@ public:
     using Scratch = detail::PairBlockScratch<D>;
 
     PairForces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
-               double dt, double eps, const Vec<D>& body, PairForceWork& work, const PrimitiveGradients<D>* grad)
+               double dt, double eps, const Vec<D>& body, PairForceWork<D>& work, const PrimitiveGradients<D>* grad)
         : parts_(parts), box_(box), nb_(nb), cfg_(cfg), dt_(dt), eps_(eps), body_(body), grad_(grad) {
-        if (pair_states_are_particle_states(cfg)) {
-            compute_wave_inputs(parts, cfg.gamma, work.waves);
-            waves_ = work.waves.data();
-        }
-        if (cfg.kind != SchemeKind::sph) {
-            compute_kernel_terms<D, Kernel>(parts, work.terms);
-            terms_ = work.terms.data();
-        }
+        waves_ = pair_states_are_particle_states(cfg);
+        pack_partners(work.partners);
+        ps_ = work.partners.data();
         // The velocity that moves the particle: x* = v + f dt a with f = 0 (forward Euler),
         // 1 (symplectic Euler: the new velocity) or 1/2 (time-centred, eq. 25).
         f_ = cfg.integrator == Integrator::time_centred       ? 0.5
@@ -227,11 +240,26 @@ public:
             w.entries.clear();
             batch.reserve(nb.list[i].size());
             batch.rows = 0;
-            for_each_partner<D, Kernel>(parts, box_, nb.list[i], i, [&](std::uint32_t j, const Vec<D>& dx, double r) {
-                const bool right = parts.id[i] > parts.id[j];
-                const Vec<D> dxc = right ? dx : Vec<D>(-dx);  // x_right - x_left, as the pair function sees it
-                detail::PairEntry<D> e{j, right ? 1.0 : -1.0, dxc / r, {}, detail::PairEntry<D>::from_inbox, false};
-                const bool in_block_partner = j >= b0 && j < b1 && is_fluid(j);
+            // The partner test of for_each_partner() (i is fluid, so every j but i may interact),
+            // on the packed states.
+            const Vec<D> xi = parts.x[i];
+            const double hi = parts.h[i];
+            const std::uint64_t idi = parts.id[i];
+            for (const std::uint32_t j : nb.list[i]) {
+                if (j == ii) continue;
+                const PartnerState<D>& q = ps_[j];
+                const Vec<D> dx = box_.displacement(xi, q.x);
+                const double r2 = dx.squaredNorm();
+                const double s = Kernel::support(std::max(hi, q.h));
+                if (!(r2 < s * s)) continue;
+                const double r = std::sqrt(r2);
+                // The pair's orientation is a coin toss per partner: kept out of branches (a
+                // multiplication by +-1 is exact, so dxc is bitwise dx or -dx).
+                const bool right = idi > q.id;
+                const double sign = static_cast<double>(2 * static_cast<int>(right) - 1);
+                const Vec<D> dxc = sign * dx;  // x_right - x_left, as the pair function sees it
+                detail::PairEntry<D> e{j, sign, dxc / r, {}, detail::PairEntry<D>::from_inbox, false};
+                const bool in_block_partner = j >= b0 && j < b1 && q.fluid();
                 if (in_block_partner && j < i) {
                     e.value = w.inbox[w.read[i - b0]++];  // computed by j, the lower one
                 } else {
@@ -240,7 +268,7 @@ public:
                     gather_row(batch, e.row, right ? j : ii, right ? ii : j, e.axis, dxc, r);
                 }
                 w.entries.push_back(e);
-            });
+            }
             evaluate_pair_batch<Kernel>(batch, cfg, dt, eps_);
             Vec<D> acc = body_;  // gravity: works on the kinetic energy only
             for (auto& e : w.entries) {
@@ -262,7 +290,7 @@ public:
                     const std::uint32_t j = e.j;
                     const double factor =
                         symmetric ? 0.5 * e.value.coef : (own + 0.5 * e.value.viscosity) * e.value.dw;
-                    de += parts.m[j] * e.sign * (parts.v[i] - parts.v[j]).dot(e.axis) * factor;
+                    de += parts.m[j] * e.sign * (parts.v[i] - ps_[j].v).dot(e.axis) * factor;
                 }
             } else {
                 for (const auto& e : w.entries)
@@ -277,38 +305,72 @@ public:
     // Row k of the batch: the inputs of pair (b = left, a = right) as pair_interaction() reads them.
     void gather_row(PairBatch& B, std::size_t k, std::uint32_t b, std::uint32_t a, const Vec<D>& axis,
                     const Vec<D>& dx, double r) const {
-        const auto& parts = parts_;
         B.r[k] = r;
-        const std::array<std::uint32_t, 2> side{b, a};
+        const std::array<const PartnerState<D>*, 2> side{ps_ + b, ps_ + a};
         if (cfg_.kind == SchemeKind::sph) {
-            B.vx[k] = (parts.v[a] - parts.v[b]).dot(dx);
+            B.vx[k] = (side[1]->v - side[0]->v).dot(dx);
             for (int s = 0; s < 2; ++s) {
-                const std::uint32_t q = side[s];
-                B.rho[s][k] = parts.rho[q];
-                B.p[s][k] = parts.p[q];
-                B.c[s][k] = parts.c[q];
-                B.h[s][k] = parts.h[q];
+                const PartnerState<D>& q = *side[s];
+                B.rho[s][k] = q.rho;
+                B.p[s][k] = q.p;
+                B.c[s][k] = q.c;
+                B.h[s][k] = q.h;
             }
             return;
         }
         for (int s = 0; s < 2; ++s) {
-            const std::uint32_t q = side[s];
-            B.rho[s][k] = parts.rho[q];
-            B.u[s][k] = parts.v[q].dot(axis);
-            B.p[s][k] = parts.p[q];
-            B.inv_h[s][k] = terms_[q].inv_h;
-            B.k[s][k] = terms_[q].k;
+            const PartnerState<D>& q = *side[s];
+            B.rho[s][k] = q.rho;
+            B.u[s][k] = q.v.dot(axis);
+            B.p[s][k] = q.p;
+            B.inv_h[s][k] = q.inv_h;
+            B.k[s][k] = q.k;
             if (waves_) {
-                B.sqrt_rho[s][k] = waves_[q].sqrt_rho;
-                B.c2[s][k] = waves_[q].c2;
-                B.c[s][k] = waves_[q].c;
+                B.sqrt_rho[s][k] = q.sqrt_rho;
+                B.c2[s][k] = q.c2;
+                B.c[s][k] = q.c;
             } else {
-                const AxisSlopes sl = axis_slopes(*grad_, q, axis);
+                const AxisSlopes sl = axis_slopes(*grad_, s == 0 ? b : a, axis);
                 B.slope_rho[s][k] = sl.rho;
                 B.slope_u[s][k] = sl.u;
                 B.slope_p[s][k] = sl.p;
             }
         }
+    }
+
+    // The packed partner states: the same numbers as compute_wave_inputs() and
+    // compute_kernel_terms() give, and the particle arrays.
+    void pack_partners(std::vector<PartnerState<D>>& out) const {
+        const auto& parts = parts_;
+        const auto& cfg = cfg_;
+        out.resize(parts.size());
+        const bool sph = cfg.kind == SchemeKind::sph;
+        const bool waves = waves_;
+        parallel_for(parts.size(), [&](std::size_t i) {
+            PartnerState<D>& q = out[i];
+            q.x = parts.x[i];
+            q.h = parts.h[i];
+            q.rho = parts.rho[i];
+            q.p = parts.p[i];
+            q.v = parts.v[i];
+            if (!sph) {
+                q.inv_h = 1.0 / parts.h[i];
+                q.k = Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i]);
+            } else {
+                q.inv_h = q.k = 0.0;
+            }
+            if (waves) {
+                const riemann::WaveInputs wi = riemann::wave_inputs(riemann::Primitive{parts.rho[i], 0.0, parts.p[i]}, cfg.gamma);
+                q.sqrt_rho = wi.sqrt_rho;
+                q.c2 = wi.c2;
+                q.c = wi.c;
+            } else {
+                q.sqrt_rho = q.c2 = 0.0;
+                q.c = parts.c[i];
+            }
+            q.id = parts.id[i];
+            q.kind = parts.kind[i];
+        });
     }
 
 private:
@@ -319,14 +381,14 @@ private:
     double dt_, eps_;
     Vec<D> body_;
     const PrimitiveGradients<D>* grad_;
-    const riemann::WaveInputs* waves_ = nullptr;
-    const KernelTerm* terms_ = nullptr;
+    bool waves_ = false;  // the per-particle wave inputs serve (pair_states_are_particle_states)
+    const PartnerState<D>* ps_ = nullptr;
     double f_ = 0.0;
 };
 
 template <int D, class Kernel>
 void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
-                 double dt, double eps, const Vec<D>& body, PairForceWork& work,
+                 double dt, double eps, const Vec<D>& body, PairForceWork<D>& work,
                  const PrimitiveGradients<D>* grad = nullptr, std::size_t block = pair_block_size) {
     const PairForces<D, Kernel> stage(parts, box, nb, cfg, dt, eps, body, work, grad);
     parallel_for_blocks<typename PairForces<D, Kernel>::Scratch>(

@@ -86,10 +86,15 @@ void check_dimension() {
         for (double eps : {-0.55, 0.0, 0.31}) {
             CAPTURE(var.name);
             CAPTURE(eps);
-            PairForceWork work;
+            PairForceWork<D> work;
             const PairForces<D, GaussianKernel<D>> forces(parts, box, nb, var.cfg, dt, eps, Vec<D>::Zero(), work, &grad);
-            const riemann::WaveInputs* waves = pair_states_are_particle_states(var.cfg) ? work.waves.data() : nullptr;
-            const KernelTerm* terms = var.cfg.kind == SchemeKind::sph ? nullptr : work.terms.data();
+            // the scalar function from the unpacked per-particle inputs
+            std::vector<riemann::WaveInputs> wave_inputs;
+            std::vector<KernelTerm> kernel_terms;
+            compute_wave_inputs(parts, var.cfg.gamma, wave_inputs);
+            compute_kernel_terms<D, GaussianKernel<D>>(parts, kernel_terms);
+            const riemann::WaveInputs* waves = pair_states_are_particle_states(var.cfg) ? wave_inputs.data() : nullptr;
+            const KernelTerm* terms = var.cfg.kind == SchemeKind::sph ? nullptr : kernel_terms.data();
             PairBatch batch;
             std::vector<PairInteraction<D>> expected;
             batch.reserve(n * n);
