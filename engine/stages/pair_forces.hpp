@@ -54,13 +54,17 @@ inline bool pair_states_are_particle_states(const SchemeConfig& cfg) {
     return cfg.kind != SchemeKind::sph && !(cfg.kind == SchemeKind::gsph && cfg.gsph.order == 2);
 }
 
-// sqrt(rho), c^2, c of every particle for the Riemann solvers (see riemann::WaveInputs).
+// sqrt(rho), c^2, c of particle i for the Riemann solvers (see riemann::WaveInputs).
+template <int D>
+riemann::WaveInputs particle_wave_inputs(const Particles<D>& parts, std::size_t i, double gamma) {
+    return riemann::wave_inputs(riemann::Primitive{parts.rho[i], 0.0, parts.p[i]}, gamma);
+}
+
+// The same for every particle.
 template <int D>
 void compute_wave_inputs(const Particles<D>& parts, double gamma, std::vector<riemann::WaveInputs>& waves) {
     waves.resize(parts.size());
-    parallel_for(parts.size(), [&](std::size_t i) {
-        waves[i] = riemann::wave_inputs(riemann::Primitive{parts.rho[i], 0.0, parts.p[i]}, gamma);
-    });
+    parallel_for(parts.size(), [&](std::size_t i) { waves[i] = particle_wave_inputs(parts, i, gamma); });
 }
 
 // Per-particle factors of eq. (23)'s kernel term, grad W(h_a)/rho_a^2 = r k_a exp(-(r/h_a)^2) x/r
@@ -71,11 +75,14 @@ struct KernelTerm {
 };
 
 template <int D, class Kernel>
+KernelTerm particle_kernel_term(const Particles<D>& parts, std::size_t i) {
+    return {1.0 / parts.h[i], Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i])};
+}
+
+template <int D, class Kernel>
 void compute_kernel_terms(const Particles<D>& parts, std::vector<KernelTerm>& terms) {
     terms.resize(parts.size());
-    parallel_for(parts.size(), [&](std::size_t i) {
-        terms[i] = {1.0 / parts.h[i], Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i])};
-    });
+    parallel_for(parts.size(), [&](std::size_t i) { terms[i] = particle_kernel_term<D, Kernel>(parts, i); });
 }
 
 // The interaction of the pair (b = left, a = right), one pair at a time: the stage itself
@@ -338,8 +345,8 @@ public:
         }
     }
 
-    // The packed partner states: the same numbers as compute_wave_inputs() and
-    // compute_kernel_terms() give, and the particle arrays.
+    // The packed partner states: the particle arrays, particle_wave_inputs() and
+    // particle_kernel_term().
     void pack_partners(std::vector<PartnerState<D>>& out) const {
         const auto& parts = parts_;
         const auto& cfg = cfg_;
@@ -353,14 +360,11 @@ public:
             q.rho = parts.rho[i];
             q.p = parts.p[i];
             q.v = parts.v[i];
-            if (!sph) {
-                q.inv_h = 1.0 / parts.h[i];
-                q.k = Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i]);
-            } else {
-                q.inv_h = q.k = 0.0;
-            }
+            const KernelTerm kt = sph ? KernelTerm{0.0, 0.0} : particle_kernel_term<D, Kernel>(parts, i);
+            q.inv_h = kt.inv_h;
+            q.k = kt.k;
             if (waves) {
-                const riemann::WaveInputs wi = riemann::wave_inputs(riemann::Primitive{parts.rho[i], 0.0, parts.p[i]}, cfg.gamma);
+                const riemann::WaveInputs wi = particle_wave_inputs(parts, i, cfg.gamma);
                 q.sqrt_rho = wi.sqrt_rho;
                 q.c2 = wi.c2;
                 q.c = wi.c;
