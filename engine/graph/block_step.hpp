@@ -63,7 +63,7 @@ void run_block_step(Context& ctx) {
 
     std::vector<std::vector<std::uint32_t>> deps(blocks);
     reset_signal_speeds(parts, ctx.vsig);
-    SignalSpeedVisitor<D> visit{parts, ctx.vsig};
+    SignalSpeedVisitor<D> visit{ArrayPartners<D>{parts}, ctx.vsig};
     InteractionsFound found;
     auto pairs_of = [&](std::size_t k) {
         found.counted.local() +=

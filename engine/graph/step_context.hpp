@@ -23,6 +23,8 @@
 #include "stages/gradients.hpp"
 #include "stages/integrate.hpp"
 #include "stages/pair_forces.hpp"
+#include "stages/pairs_pass.hpp"
+#include "stages/partner_state.hpp"
 #include "stages/timestep.hpp"
 
 namespace rsph {
@@ -162,11 +164,14 @@ struct StepContext {
         density_total.evaluations += d.evaluations;
         density_total.max_iterations_used = std::max(density_total.max_iterations_used, d.max_iterations_used);
     }
-    // reads x, v, h, c, kind, candidates; completes the candidate lists with the extras, writes vsig
+    // reads x, v, h, c, rho, p, id, kind, candidates; packs the partner records of the pair
+    // forces (pair_work), completes the candidate lists with the extras and writes vsig, reading
+    // the records' first line (stages/pairs_pass.hpp)
     void stage_pairs() {
         timed(Stage::pairs, [&] {
-            reset_signal_speeds(parts, vsig);
-            neighbour_stats = find_interactions<D, Kernel>(parts, box, candidates, SignalSpeedVisitor<D>{parts, vsig});
+            pack_partner_states<D, Kernel>(parts, scheme, pair_work.partners);
+            pair_work.current = true;
+            neighbour_stats = signal_speeds_and_extras<D, Kernel>(parts, pair_work.partners.data(), box, candidates, vsig);
         });
     }
     // reads h, vsig; writes dt
@@ -183,7 +188,8 @@ struct StepContext {
     double sample_epsilon() const {
         return riemann::sample_epsilon(scheme.rsph.sequence, step + 1, scheme.rsph.seed, scheme.rsph.sample_range);
     }
-    // reads x, v, m, rho, p, c, h, id, gradients, lists, dt; writes a, vhalf, dedt
+    // reads the partner records (pair_work, packed by the pairs stage; else packed here), m, v,
+    // kind, gradients, lists, dt; writes a, vhalf, dedt
     void stage_pair_forces() {
         timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work,
                                                                   uses_gradients() ? &gradients : nullptr, pair_block); });

@@ -31,6 +31,7 @@
 #include "schemes/sph.hpp"
 #include "stages/gradients.hpp"
 #include "stages/pair_batch.hpp"
+#include "stages/partner_state.hpp"
 
 namespace rsph {
 
@@ -48,35 +49,12 @@ AxisSlopes axis_slopes(const PrimitiveGradients<D>& grad, std::size_t i, const V
     return {grad.rho[i].dot(axis), axis.dot(grad.v[i] * axis), grad.p[i].dot(axis)};
 }
 
-// Whether the pair states are the particle states themselves, so that the per-particle wave inputs
-// of the Riemann solver can be computed once per particle (everything but GSPH order 2).
-inline bool pair_states_are_particle_states(const SchemeConfig& cfg) {
-    return cfg.kind != SchemeKind::sph && !(cfg.kind == SchemeKind::gsph && cfg.gsph.order == 2);
-}
-
-// sqrt(rho), c^2, c of particle i for the Riemann solvers (see riemann::WaveInputs).
-template <int D>
-riemann::WaveInputs particle_wave_inputs(const Particles<D>& parts, std::size_t i, double gamma) {
-    return riemann::wave_inputs(riemann::Primitive{parts.rho[i], 0.0, parts.p[i]}, gamma);
-}
-
-// The same for every particle.
+// particle_wave_inputs() and particle_kernel_term() (stages/partner_state.hpp) of every particle,
+// as separate arrays: the inputs of the scalar pair function below.
 template <int D>
 void compute_wave_inputs(const Particles<D>& parts, double gamma, std::vector<riemann::WaveInputs>& waves) {
     waves.resize(parts.size());
     parallel_for(parts.size(), [&](std::size_t i) { waves[i] = particle_wave_inputs(parts, i, gamma); });
-}
-
-// Per-particle factors of eq. (23)'s kernel term, grad W(h_a)/rho_a^2 = r k_a exp(-(r/h_a)^2) x/r
-// (Kernel::dw_dr with precomputed factors), so the pair loop does no divisions for it.
-struct KernelTerm {
-    double inv_h;
-    double k;  // Kernel::grad_factor(h) / rho^2
-};
-
-template <int D, class Kernel>
-KernelTerm particle_kernel_term(const Particles<D>& parts, std::size_t i) {
-    return {1.0 / parts.h[i], Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i])};
 }
 
 template <int D, class Kernel>
@@ -134,30 +112,6 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfi
     return out;
 }
 
-// What the pair-force stage reads of a partner, packed into two cache lines per particle and
-// rebuilt at the start of the stage. The partner loop otherwise waits on loads from about ten
-// separate arrays per partner (bench/RESULTS.md, "Profile"). Copies only: the results are bitwise
-// those computed from the arrays.
-template <int D>
-struct alignas(64) PartnerState {
-    Vec<D> x;
-    double h, rho, p;
-    Vec<D> v;
-    double inv_h, k;         // KernelTerm (GSPH, RSPH)
-    double sqrt_rho, c2, c;  // riemann::WaveInputs where the pair states are the particle states; SPH: c only
-    std::uint64_t id;
-    ParticleKind kind;
-
-    bool fluid() const { return kind == ParticleKind::fluid; }
-};
-static_assert(sizeof(PartnerState<3>) == 128 && sizeof(PartnerState<2>) == 128 && sizeof(PartnerState<1>) == 128);
-
-// Scratch space of the pair-force stage, kept between steps.
-template <int D>
-struct PairForceWork {
-    std::vector<PartnerState<D>> partners;
-};
-
 // Particles per block of the pair-once evaluation: large enough that most pairs fall inside one
 // block, small enough that a block's inbox (~40 pairs per particle) stays in cache.
 inline constexpr std::size_t pair_block_size = 2048;
@@ -202,7 +156,8 @@ public:
                double dt, double eps, const Vec<D>& body, PairForceWork<D>& work, const PrimitiveGradients<D>* grad)
         : parts_(parts), box_(box), nb_(nb), cfg_(cfg), dt_(dt), eps_(eps), body_(body), grad_(grad) {
         waves_ = pair_states_are_particle_states(cfg);
-        pack_partners(work.partners);
+        if (!work.current) pack_partner_states<D, Kernel>(parts, cfg, work.partners);
+        work.current = false;  // the states change with this step
         ps_ = work.partners.data();
         // The velocity that moves the particle: x* = v + f dt a with f = 0 (forward Euler),
         // 1 (symplectic Euler: the new velocity) or 1/2 (time-centred, eq. 25).
@@ -266,7 +221,7 @@ public:
                 const double sign = static_cast<double>(2 * static_cast<int>(right) - 1);
                 const Vec<D> dxc = sign * dx;  // x_right - x_left, as the pair function sees it
                 detail::PairEntry<D> e{j, sign, dxc / r, {}, detail::PairEntry<D>::from_inbox, false};
-                const bool in_block_partner = j >= b0 && j < b1 && q.fluid();
+                const bool in_block_partner = j >= b0 && j < b1 && is_fluid(j);
                 if (in_block_partner && j < i) {
                     e.value = w.inbox[w.read[i - b0]++];  // computed by j, the lower one
                 } else {
@@ -335,7 +290,7 @@ public:
             if (waves_) {
                 B.sqrt_rho[s][k] = q.sqrt_rho;
                 B.c2[s][k] = q.c2;
-                B.c[s][k] = q.c;
+                B.c[s][k] = q.c_wave;
             } else {
                 const AxisSlopes sl = axis_slopes(*grad_, s == 0 ? b : a, axis);
                 B.slope_rho[s][k] = sl.rho;
@@ -343,38 +298,6 @@ public:
                 B.slope_p[s][k] = sl.p;
             }
         }
-    }
-
-    // The packed partner states: the particle arrays, particle_wave_inputs() and
-    // particle_kernel_term().
-    void pack_partners(std::vector<PartnerState<D>>& out) const {
-        const auto& parts = parts_;
-        const auto& cfg = cfg_;
-        out.resize(parts.size());
-        const bool sph = cfg.kind == SchemeKind::sph;
-        const bool waves = waves_;
-        parallel_for(parts.size(), [&](std::size_t i) {
-            PartnerState<D>& q = out[i];
-            q.x = parts.x[i];
-            q.h = parts.h[i];
-            q.rho = parts.rho[i];
-            q.p = parts.p[i];
-            q.v = parts.v[i];
-            const KernelTerm kt = sph ? KernelTerm{0.0, 0.0} : particle_kernel_term<D, Kernel>(parts, i);
-            q.inv_h = kt.inv_h;
-            q.k = kt.k;
-            if (waves) {
-                const riemann::WaveInputs wi = particle_wave_inputs(parts, i, cfg.gamma);
-                q.sqrt_rho = wi.sqrt_rho;
-                q.c2 = wi.c2;
-                q.c = wi.c;
-            } else {
-                q.sqrt_rho = q.c2 = 0.0;
-                q.c = parts.c[i];
-            }
-            q.id = parts.id[i];
-            q.kind = parts.kind[i];
-        });
     }
 
 private:

@@ -13,27 +13,23 @@
 
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "neighbours/neighbour_lists.hpp"
 
 namespace rsph {
 
-// Signal speed of the pair as seen from a (symmetric in a and b).
-template <int D>
-double pair_signal_speed(const Particles<D>& parts, std::size_t a, std::size_t b, const Vec<D>& dx, double r) {
-    const double w = (parts.v[a] - parts.v[b]).dot(dx) / r;
-    return parts.c[a] + parts.c[b] + 3.0 * std::max(0.0, -w);
-}
-
 // Collects vsig_a = max(2 c_a, max_b vsig_ab) in the pass that completes the lists (one pass over
-// the pairs' geometry instead of two).
-template <int D>
+// the pairs' geometry instead of two). Velocities and sound speeds come from `src`: the particle
+// arrays (ArrayPartners) or the packed records that copy them (stages/partner_state.hpp).
+template <int D, class Source = ArrayPartners<D>>
 struct SignalSpeedVisitor {
-    const Particles<D>& parts;
+    Source src;
     std::vector<double>& vsig;
     double pair(std::size_t a, std::size_t b, const Vec<D>& dx, double r) const {
-        // A receding pair adds nothing to c_a + c_b (bitwise: 3 max(0, -w) is +0), so the division
-        // in w is only done for approaching ones.
-        if ((parts.v[a] - parts.v[b]).dot(dx) >= 0.0) return parts.c[a] + parts.c[b];
-        return pair_signal_speed(parts, a, b, dx, r);
+        // vsig_ab of the pair (symmetric in a and b). A receding pair adds nothing to c_a + c_b (bitwise:
+        // 3 max(0, -w) is +0), so the division in w is only done for approaching ones.
+        const double vx = (src.v(a) - src.v(b)).dot(dx);
+        if (vx >= 0.0) return src.c(a) + src.c(b);
+        return src.c(a) + src.c(b) + 3.0 * std::max(0.0, -(vx / r));
     }
     void store(std::size_t a, double v) const { vsig[a] = std::max(vsig[a], v); }
 };
