@@ -83,42 +83,72 @@ struct OutletBuffer {
         return true;
     }
 
-    // The ghosts' state from the fluid (after the density stage; lists from the neighbour stage).
+    // The ghosts' state from the fluid (after the density stage; lists from the neighbour stage),
+    // layer by layer outward; within a layer the ghosts are independent.
     template <class Kernel>
     void states(Particles<D>& p, const Box<D>& domain, const NeighbourCandidates& cand, double gamma) const {
         const std::size_t n = p.size();
         std::vector<std::int32_t> layer(n, -1);  // -1: not an outlet ghost
+        std::vector<std::vector<std::uint32_t>> by_layer(static_cast<std::size_t>(layers) + 1);
         for (std::size_t i = 0; i < n; ++i)
-            if (p.kind[i] == ParticleKind::outlet)
+            if (p.kind[i] == ParticleKind::outlet) {
                 layer[i] = std::min(layers, static_cast<int>(distance_outside(p.x[i]) / spacing));
+                by_layer[static_cast<std::size_t>(layer[i])].push_back(static_cast<std::uint32_t>(i));
+            }
         for (int L = 0; L <= layers; ++L) {
-            parallel_for(n, [&](std::size_t g) {
-                if (layer[g] != L) return;
-                const double support = Kernel::support(p.h[g]);
-                double sw = 0.0, se = 0.0;
-                Vec<D> sv = Vec<D>::Zero();
-                for (const std::uint32_t f : cand.list[g]) {
-                    // the fluid, and the ghosts of the layers inside this one (set by earlier passes)
-                    if (!(p.kind[f] == ParticleKind::fluid || (layer[f] >= 0 && layer[f] < L))) continue;
-                    const double r = domain.displacement(p.x[g], p.x[f]).norm();
-                    if (r >= support) continue;
-                    const double wk = Kernel::w(r, p.h[g]);
-                    sw += wk;
-                    se += wk * p.e[f];
-                    sv += wk * p.v[f];
-                }
-                if (sw > 0.0) {
-                    p.e[g] = se / sw;
-                    p.v[g] = sv / sw;
-                }
-                p.p[g] = ambient_pressure(p.x[g]);
-                p.rho[g] = p.p[g] / ((gamma - 1.0) * p.e[g]);
-                p.c[g] = std::sqrt(gamma * p.p[g] / p.rho[g]);
-                const int k = face_axis(p.x[g]);
-                p.vhalf[g] = Vec<D>::Zero();
-                if (k >= 0) p.vhalf[g][k] = p.v[g][k];
-            });
+            const auto& ghosts = by_layer[static_cast<std::size_t>(L)];
+            parallel_for_blocks<GhostScratch>(ghosts.size(), parallel_grain,
+                                              [&](std::size_t k0, std::size_t k1, GhostScratch& s) {
+                                                  for (std::size_t k = k0; k < k1; ++k)
+                                                      ghost_state<Kernel>(p, domain, cand.list[ghosts[k]],
+                                                                          layer.data(), L, ghosts[k], gamma, s);
+                                              });
         }
+    }
+
+    // per thread: one ghost's partners in reach (fluid or inner layers), their distances and weights
+    struct GhostScratch {
+        std::vector<std::uint32_t> f;
+        std::vector<double> r, w;
+    };
+
+    // Ghost g of layer L: the kernel-weighted mean e and v over the partners in reach. The weights
+    // are evaluated together (the kernel's array form, which vectorises), the sums one by one in
+    // list order.
+    template <class Kernel>
+    void ghost_state(Particles<D>& p, const Box<D>& domain, const std::vector<std::uint32_t>& list,
+                     const std::int32_t* layer, int L, std::size_t g, double gamma, GhostScratch& s) const {
+        s.f.resize(list.size());
+        s.r.resize(list.size());
+        s.w.resize(list.size());
+        const double support = Kernel::support(p.h[g]);
+        std::size_t m = 0;  // partners kept: the fluid and the ghosts of the layers inside this one
+        for (const std::uint32_t f : list) {
+            const double r = domain.displacement(p.x[g], p.x[f]).norm();
+            s.f[m] = f;
+            s.r[m] = r;
+            m += (p.kind[f] == ParticleKind::fluid || (layer[f] >= 0 && layer[f] < L)) && r < support;
+        }
+        Kernel::w(s.r.data(), m, p.h[g], s.w.data());
+        const double* w = s.w.data();
+        double sw = 0.0, se = 0.0;
+        Vec<D> sv = Vec<D>::Zero();
+        for (std::size_t k = 0; k < m; ++k) {
+            const std::uint32_t f = s.f[k];
+            sw += w[k];
+            se += w[k] * p.e[f];
+            sv += w[k] * p.v[f];
+        }
+        if (sw > 0.0) {
+            p.e[g] = se / sw;
+            p.v[g] = sv / sw;
+        }
+        p.p[g] = ambient_pressure(p.x[g]);
+        p.rho[g] = p.p[g] / ((gamma - 1.0) * p.e[g]);
+        p.c[g] = std::sqrt(gamma * p.p[g] / p.rho[g]);
+        const int k = face_axis(p.x[g]);
+        p.vhalf[g] = Vec<D>::Zero();
+        if (k >= 0) p.vhalf[g][k] = p.v[g][k];
     }
 
     struct Counts {

@@ -42,6 +42,16 @@ struct GaussianKernel {
         return norm() / hpow(h) * kernel_exp(-q * q);
     }
 
+    // w over an array of distances, bitwise w(r[k], h) each, in a loop the compiler vectorises.
+    [[RSPH_VECTOR_CLONES]] static void w(const double* r, std::size_t n, double h, double* w_out) {
+        const double w0 = norm() / hpow(h);
+        for (std::size_t k = 0; k < n; ++k) {
+            const double q = r[k] / h;
+            // no branch: every entry is evaluated and those beyond the support masked to 0
+            w_out[k] = (q > support_factor ? 0.0 : w0) * kernel_exp(-q * q);
+        }
+    }
+
     // eq. (20): grad w = dw_dr * (x - x') / r
     // Both forms select instead of branching (the same value), so loops over pairs vectorise.
     static double dw_dr(double r, double h) {

@@ -32,8 +32,8 @@ struct NeighbourStats {
     std::size_t extras = 0;        // entries inserted this step, found from the partner's side
 };
 
-// Where a loop over pairs reads a particle's position, smoothing length, velocity and sound
-// speed: the particle arrays, or per-particle records that copy them (stages/partner_state.hpp).
+// Where a visitor reads a particle's position, smoothing length, velocity and sound speed: the
+// particle arrays, or per-particle records that copy them (PackedPartners, stages/partner_state.hpp).
 template <int D>
 struct ArrayPartners {
     const Particles<D>& parts;
@@ -44,27 +44,22 @@ struct ArrayPartners {
 };
 
 // f(j, dx, r) with dx = x_i - x_j (minimum image) and r = |dx|, for every partner j of i in
-// ascending j; positions and smoothing lengths read from `src`.
-template <int D, class Kernel, class Source, class F>
-void for_each_partner(const Source& src, const std::vector<ParticleKind>& kind, const Box<D>& box,
-                      const std::vector<std::uint32_t>& list, std::size_t i, F&& f) {
-    const bool i_fluid = kind[i] == ParticleKind::fluid;
-    const double hi = src.h(i);
-    const Vec<D> xi = src.x(i);
-    for (const std::uint32_t j : list) {
-        if (j == i || (!i_fluid && kind[j] != ParticleKind::fluid)) continue;
-        const Vec<D> dx = box.displacement(xi, src.x(j));
-        const double r2 = dx.squaredNorm();
-        const double s = Kernel::support(std::max(hi, src.h(j)));
-        if (!(r2 < s * s)) continue;  // the square root only for partners
-        f(j, dx, std::sqrt(r2));
-    }
-}
-
+// ascending j.
 template <int D, class Kernel, class F>
 void for_each_partner(const Particles<D>& parts, const Box<D>& box, const std::vector<std::uint32_t>& list,
                       std::size_t i, F&& f) {
-    for_each_partner<D, Kernel>(ArrayPartners<D>{parts}, parts.kind, box, list, i, std::forward<F>(f));
+    const auto& kind = parts.kind;
+    const bool i_fluid = kind[i] == ParticleKind::fluid;
+    const double hi = parts.h[i];
+    const Vec<D> xi = parts.x[i];
+    for (const std::uint32_t j : list) {
+        if (j == i || (!i_fluid && kind[j] != ParticleKind::fluid)) continue;
+        const Vec<D> dx = box.displacement(xi, parts.x[j]);
+        const double r2 = dx.squaredNorm();
+        const double s = Kernel::support(std::max(hi, parts.h[j]));
+        if (!(r2 < s * s)) continue;  // the square root only for partners
+        f(j, dx, std::sqrt(r2));
+    }
 }
 
 // A stage that needs a maximum over each particle's pairs (the signal speed) rides on this pass:
@@ -79,24 +74,24 @@ struct NoVisit {
 
 // One range's part of the pass over all pairs after the density stage: visits the partners of
 // every b in [begin, end), appends the extras (a, b) it finds (a's list lacks its partner b) and
-// returns the number of partner entries visited. Positions and smoothing lengths come from `src`.
+// returns the number of partner entries visited.
 // flatten: the partner loop inlined, so that the running maximum stays in a register (measured:
 // the pass 5-10 % faster; the pair forces' loop is faster left as a call, bench/RESULTS.md).
-template <int D, class Kernel, class Visit, class Source>
+template <int D, class Kernel, class Visit>
 [[gnu::flatten, RSPH_VECTOR_CLONES]] std::size_t interactions_range(
     const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& cand, std::size_t begin, std::size_t end,
-    Visit& visit, std::vector<std::pair<std::uint32_t, std::uint32_t>>& extras, const Source& src) {
+    Visit& visit, std::vector<std::pair<std::uint32_t, std::uint32_t>>& extras) {
     std::size_t count = 0;
     for (std::size_t b = begin; b < end; ++b) {
         double best = -std::numeric_limits<double>::infinity();
-        for_each_partner<D, Kernel>(src, parts.kind, box, cand.list[b], b, [&](std::uint32_t a, const Vec<D>& dx, double r) {
+        for_each_partner<D, Kernel>(parts, box, cand.list[b], b, [&](std::uint32_t a, const Vec<D>& dx, double r) {
             best = std::max(best, visit.pair(b, a, dx, r));
             ++count;
             // a's list holds b if b is inside what it guarantees; that covers support(h_a) (the
             // density stage sees to it), so only a partner with the larger h can be missing. The
             // support test first: it needs no more of a's data.
-            const double ha = src.h(a);
-            if (ha >= src.h(b) || r < Kernel::support(ha) || r < cand.guaranteed(a)) return;
+            const double ha = parts.h[a];
+            if (ha >= parts.h[b] || r < Kernel::support(ha) || r < cand.guaranteed(a)) return;
             const auto& la = cand.list[a];
             if (!std::binary_search(la.begin(), la.end(), static_cast<std::uint32_t>(b)))
                 extras.emplace_back(a, static_cast<std::uint32_t>(b));
@@ -142,31 +137,17 @@ struct InteractionsFound {
     }
 };
 
-template <int D, class Kernel, class Visit>
-std::size_t interactions_range(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& cand,
-                               std::size_t begin, std::size_t end, Visit& visit,
-                               std::vector<std::pair<std::uint32_t, std::uint32_t>>& extras) {
-    return interactions_range<D, Kernel>(parts, box, cand, begin, end, visit, extras, ArrayPartners<D>{parts});
-}
-
 // The pass over all pairs after the density stage: counts interactions, finds and inserts the
-// extras (a's list then holds every partner of a). `src` gives the positions and smoothing lengths
-// (the particle arrays, or records that copy them).
-template <int D, class Kernel, class Visit, class Source>
-NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
-                                 Visit&& visit, const Source& src) {
-    InteractionsFound found;
-    parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
-        found.counted.local() +=
-            interactions_range<D, Kernel>(parts, box, cand, begin, end, visit, found.extras.local(), src);
-    });
-    return found.insert(parts, box, cand, visit);
-}
-
+// extras (a's list then holds every partner of a).
 template <int D, class Kernel, class Visit = NoVisit>
 NeighbourStats find_interactions(const Particles<D>& parts, const Box<D>& box, NeighbourCandidates& cand,
                                  Visit&& visit = {}) {
-    return find_interactions<D, Kernel>(parts, box, cand, std::forward<Visit>(visit), ArrayPartners<D>{parts});
+    InteractionsFound found;
+    parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
+        found.counted.local() +=
+            interactions_range<D, Kernel>(parts, box, cand, begin, end, visit, found.extras.local());
+    });
+    return found.insert(parts, box, cand, visit);
 }
 
 }  // namespace rsph

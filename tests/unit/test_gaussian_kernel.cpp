@@ -218,3 +218,16 @@ TEST_CASE("kernel: array form of w and dw/dh equals the scalar one, 0 beyond the
         }
     }
 }
+
+// The array form of w that the outlet ghosts' means use: bitwise w(r, h) at every distance.
+TEST_CASE_TEMPLATE("gaussian kernel: array form of w equals the scalar w", K, GaussianKernel<1>, GaussianKernel<2>,
+                   GaussianKernel<3>) {
+    const double h = 0.7;
+    const std::vector<double> r = {0.0, 0.3, 1.1, 2.0, 2.1 - 1e-12, 2.1, 2.1 + 1e-12, 5.0, 1e3, 1e7};
+    std::vector<double> w(r.size());
+    K::w(r.data(), r.size(), h, w.data());
+    for (std::size_t k = 0; k < r.size(); ++k) {
+        CAPTURE(r[k]);
+        CHECK(w[k] == K::w(r[k], h));
+    }
+}
