@@ -5,7 +5,8 @@
 //
 // exp(-q^2) is kernel_exp (kernels/kernel_exp.hpp): within 2 ulp of std::exp, and vectorisable.
 //
-// A kernel is a small stateless type: support(h), w(r, h), dw_dr(r, h), dw_dh(r, h).
+// A kernel is a small stateless type: support(h), w(r, h), dw_dr(r, h), dw_dh(r, h), and array
+// forms of w and of w_and_dw_dh for the loops that vectorise (outlet ghosts, density sums).
 // Stages take the kernel as a template parameter, so a Wendland or cubic spline can replace it.
 #include <cmath>
 #include <cstddef>
