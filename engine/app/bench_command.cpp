@@ -37,6 +37,7 @@ int bench_dim(const BenchOptions& opt) {
         throw std::invalid_argument("--scheme: unknown scheme '" + opt.scheme + "' (sph, gsph, gsph2, rsph)");
     }
     ctx.block_graph = opt.graph == "blocks";
+    if (opt.pair_block > 0) ctx.pair_block = static_cast<std::size_t>(opt.pair_block);
     LatticeBox box;
     box.n = std::max(2, static_cast<int>(std::lround(std::pow(static_cast<double>(opt.n), 1.0 / D))));
     box.density_jump = opt.density_jump;
@@ -66,6 +67,7 @@ int bench_dim(const BenchOptions& opt) {
     j["steps"] = opt.steps;
     j["threads"] = opt.threads;
     j["graph"] = opt.graph;
+    j["pair_block"] = ctx.pair_block;
     j["wall_seconds_per_step"] = wall / opt.steps;
     j["particle_updates_per_second"] = ups;
     j["neighbour_interactions_per_second_per_core"] = ups * neighbours / opt.threads;

@@ -11,6 +11,7 @@ struct BenchOptions {
     int threads = 0;
     bool density_jump = false;
     std::string graph = "stages";  // stages | blocks (graph/step_graph.hpp, graph/block_step.hpp)
+    long pair_block = 0;           // particles per pair block (0: pair_block_size); results do not depend on it
 };
 
 // The whole step on a generated periodic box; prints one JSON line. Returns the exit code.

@@ -210,6 +210,9 @@ int main(int argc, char** argv) {
     bench->add_option("--steps", bopt.steps, "timed steps (after one warm-up step)")->check(CLI::PositiveNumber);
     bench->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
     bench->add_flag("--jump", bopt.density_jump, "Sod-like density jump at mid-x instead of uniform density");
+    bench->add_option("--pair-block", bopt.pair_block,
+                      "particles per block of the pair forces' pair-once evaluation (default 2048; results do not depend on it)")
+        ->check(CLI::PositiveNumber);
     bench->add_option("--graph", bopt.graph, "task graph: stages (a barrier per stage) or blocks (dataflow over particle blocks)")
         ->check(CLI::IsMember({"stages", "blocks"}));
 
