@@ -1,138 +1,28 @@
 // Not part of the suite: a diagnostic of a defect of the pressure outlets (README, Open points).
-// The 2D channel of tests/validation/test_outlet.cpp (48 x 16 spacings, rho = p = 1, outlets at
-// both ends, periodic in y), with gas at rest plus a random velocity of +-NOISE per component;
-// prints the fluid mass, mean pressure and rms velocity ten times per run, for RSPH, GSPH and SPH.
-// With outlets (OUTLETS = 1, the default) SPH's channel drains (2026-12-17: mass 0.936 at t = 200,
-// 0.309 at t = 400); with frozen ghosts (OUTLETS = 0) the noise decays for every scheme.
-// Build and run from the repository root, after `bash tests/setup.sh`:
+// The 2D channel of the outlet tests (tests/validation/outlet_channel.hpp) with gas at rest plus
+// a random velocity of +-NOISE per component: the fluid mass, mean pressure and rms velocity at
+// T_END, for RSPH, GSPH and SPH. With outlets (OUTLETS = 1, the default) SPH's channel drains
+// (2026-12-17: mass 0.936 at t = 200, 0.309 at t = 400); with frozen ghosts (OUTLETS = 0) the
+// noise decays for every scheme and the mass stays. Build and run from the repository root, after
+// `bash tests/setup.sh` (about a minute for 0.05 400 1):
 //   c++ -std=c++20 -O2 -DNDEBUG -DEIGEN_NO_DEBUG -ffp-contract=off -fno-math-errno -fno-trapping-math -Iengine -isystem /usr/include/eigen3 -isystem /usr/include/hdf5/serial tests/diagnostics/outlet_noise.cpp build/engine/librsph_engine.a -ltbb -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 -o /tmp/outlet_noise
-//   /tmp/outlet_noise NOISE T_END OUTLETS     (e.g. 0.05 400 1; about a minute)
+//   /tmp/outlet_noise NOISE T_END OUTLETS
 // Once the outlets are fixed this belongs in test_outlet.cpp as a test.
-#include <cmath>
 #include <cstdio>
-#include <random>
-#include <string>
-#include "boundary/outlet_buffer.hpp"
-#include "graph/step_context.hpp"
-#include "graph/step_graph.hpp"
-namespace {
+#include <cstdlib>
 
-constexpr double gamma_air = 1.4;
-constexpr int nx = 48, ny = 16;  // fluid cells; unit spacing, rho = p = 1, periodic in y
+#include "../validation/outlet_channel.hpp"
 
-struct ChannelRun {
-    double mass0 = 0.0, mass = 0.0;    // fluid mass in the channel, start and end
-    double max_dv = 0.0, max_dp = 0.0;  // largest |v - U| and |p - 1| of the fluid at the end
-    double dp_near = 0.0;               // the |p - 1| of largest size within 4 to 14 spacings of either end, signed
-    std::uint64_t left = 0, entered = 0;
-    std::size_t steps = 0;
-};
-
-// pulse: amplitude of a Gaussian pressure bump (width 3) at the channel's middle, made by the
-// internal energy at uniform density.
-ChannelRun run_channel(rsph::SchemeKind kind, double U, double t_end, bool buffer, double pulse, double noise) {
-    using Context = rsph::StepContext<2>;
-    Context ctx;
-    ctx.scheme.kind = kind;
-    ctx.eos.gamma = gamma_air;
-    const int g = static_cast<int>(std::ceil(3.0 * ctx.density.h_factor)) + 1;
-    ctx.box.lo = rsph::Vec<2>(-g - 1.0, 0.0);  // room for the buffers beyond the channel's ends
-    ctx.box.hi = rsph::Vec<2>(nx + g + 1.0, ny);
-    ctx.box.periodic = {false, true};
-    rsph::OutletBuffer<2> out;
-    out.box.lo = rsph::Vec<2>(0.0, 0.0);
-    out.box.hi = rsph::Vec<2>(nx, ny);
-    out.box.periodic = {false, true};
-    out.open = {{{true, true}, {false, false}}};
-    out.layers = g;
-    out.ambient_pressure = [](const rsph::Vec<2>&) { return 1.0; };
-    out.ambient_mass = [](const rsph::Vec<2>&) { return 1.0; };
-    const rsph::ParticleKind ghost = buffer ? rsph::ParticleKind::outlet : rsph::ParticleKind::boundary;
-    std::uint64_t id = 0;
-    for (int i = -g; i < nx + g; ++i)
-        for (int j = 0; j < ny; ++j) {
-            const bool fluid = i >= 0 && i < nx;
-            ctx.parts.append(rsph::Vec<2>(i + 0.5, j + 0.5), rsph::Vec<2>(fluid || buffer ? U : 0.0, 0.0), 1.0, 1.0, 1.0,
-                             1.0 / (gamma_air - 1.0), ctx.density.h_factor, id++,
-                             fluid ? rsph::ParticleKind::fluid : ghost);
-        }
-    ChannelRun r;
-    if (buffer) {
-        ctx.ghost_states = [&](rsph::Particles<2>& p, const rsph::NeighbourCandidates& cand) {
-            out.states<Context::kernel>(p, ctx.box, cand, gamma_air);
-        };
-        ctx.boundaries = [&](rsph::Particles<2>& p) {
-            const auto c = out.exchange(p, id);
-            r.left += c.left;
-            r.entered += c.entered;
-        };
-    } else {  // frozen ghosts; fluid that leaves the channel is removed
-        ctx.boundaries = [&](rsph::Particles<2>& p) {
-            std::vector<std::uint8_t> remove(p.size(), 0);
-            for (std::size_t i = 0; i < p.size(); ++i)
-                remove[i] = p.kind[i] == rsph::ParticleKind::fluid && (p.x[i][0] < 0.0 || p.x[i][0] >= nx);
-            r.left += p.compact(remove);
-        };
-    }
-    // pressure exactly 1 with the lattice's summation density; ghosts with the fluid's h
-    ctx.prepare();
-    const double h_fluid = ctx.parts.h[static_cast<std::size_t>(nx / 2 * ny + g * ny)];
-    for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
-        if (ctx.parts.kind[i] != rsph::ParticleKind::fluid) ctx.parts.h[i] = h_fluid;
-        const double dx = (ctx.parts.x[i][0] - 0.5 * nx) / 3.0;
-        ctx.parts.p[i] = ctx.parts.kind[i] == rsph::ParticleKind::fluid ? 1.0 + pulse * std::exp(-dx * dx) : 1.0;
-        ctx.parts.e[i] = ctx.parts.p[i] / ((gamma_air - 1.0) * ctx.parts.rho[i]);
-        ctx.parts.c[i] = std::sqrt(gamma_air * ctx.parts.p[i] / ctx.parts.rho[i]);
-    }
-    {
-        std::mt19937_64 rng(12345);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        for (std::size_t i = 0; i < ctx.parts.size(); ++i)
-            if (ctx.parts.kind[i] == rsph::ParticleKind::fluid) ctx.parts.v[i] += noise * rsph::Vec<2>(u(rng), u(rng));
-    }
-    ctx.stage_ghost_states();
-    auto fluid_mass = [&] {
-        double m = 0.0;
-        for (std::size_t i = 0; i < ctx.parts.size(); ++i)
-            if (ctx.parts.kind[i] == rsph::ParticleKind::fluid) m += ctx.parts.m[i];
-        return m;
-    };
-    r.mass0 = fluid_mass();
-    rsph::StepGraph<Context> graph(ctx);
-    double next = 0.0;
-    while (ctx.time < t_end) {
-        ctx.dt_limit = t_end - ctx.time;
-        graph.run_step();
-        if (ctx.time >= next) {
-            next += t_end / 10.0;
-            double m = 0, pm = 0, n = 0, v2 = 0;
-            for (std::size_t i = 0; i < ctx.parts.size(); ++i)
-                if (ctx.parts.kind[i] == rsph::ParticleKind::fluid) { m += ctx.parts.m[i]; pm += ctx.parts.p[i]; v2 += ctx.parts.v[i].squaredNorm(); n += 1; }
-            std::printf("  t=%7.2f mass %.5f mean p %.5f rms v %.4f out %llu in %llu\n", ctx.time, m / r.mass0, pm / n, std::sqrt(v2 / n),
-                        (unsigned long long)r.left, (unsigned long long)r.entered);
-        }
-    }
-    r.mass = fluid_mass();
-    r.steps = ctx.step;
-    for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
-        if (ctx.parts.kind[i] != rsph::ParticleKind::fluid) continue;
-        r.max_dv = std::max(r.max_dv, (ctx.parts.v[i] - rsph::Vec<2>(U, 0.0)).norm());
-        r.max_dp = std::max(r.max_dp, std::abs(ctx.parts.p[i] - 1.0));
-        const double d = std::min(ctx.parts.x[i][0], nx - ctx.parts.x[i][0]);
-        if (d >= 4.0 && d < 14.0 && std::abs(ctx.parts.p[i] - 1.0) > std::abs(r.dp_near)) r.dp_near = ctx.parts.p[i] - 1.0;
-    }
-    return r;
-}
-
-}
 int main(int argc, char** argv) {
     const double noise = argc > 1 ? std::atof(argv[1]) : 0.05;
-    const double t_end = argc > 2 ? std::atof(argv[2]) : 100.0;
+    const double t_end = argc > 2 ? std::atof(argv[2]) : 200.0;
+    const bool outlets = argc > 3 ? std::atoi(argv[3]) != 0 : true;
     const char* names[] = {"rsph", "gsph", "sph"};
     const rsph::SchemeKind kinds[] = {rsph::SchemeKind::rsph, rsph::SchemeKind::gsph, rsph::SchemeKind::sph};
     for (int k = 0; k < 3; ++k) {
-        std::printf("%s noise %g\n", names[k], noise);
-        const ChannelRun r = run_channel(kinds[k], 0.0, t_end, argc > 3 ? std::atoi(argv[3]) != 0 : true, 0.0, noise);
-        std::printf("%s: mass %.5f, %llu out, %llu in, %zu steps\n", names[k], r.mass / r.mass0, (unsigned long long)r.left, (unsigned long long)r.entered, r.steps);
+        const rsph::test::ChannelRun r = rsph::test::run_channel(kinds[k], 0.0, t_end, outlets, 0.0, noise);
+        std::printf("%s: t = %g, mass %.5f of the start, mean p %.5f, rms v %.4f, %llu out, %llu in, %zu steps\n",
+                    names[k], t_end, r.mass / r.mass0, r.mean_p, r.rms_v, static_cast<unsigned long long>(r.left),
+                    static_cast<unsigned long long>(r.entered), r.steps);
     }
 }
