@@ -13,8 +13,8 @@
 
 namespace rsph::test {
 
-constexpr double gamma_air = 1.4;
-constexpr int nx = 48, ny = 16;  // fluid cells; unit spacing, rho = p = 1, periodic in y
+inline constexpr double gamma_air = 1.4;
+inline constexpr int nx = 48, ny = 16;  // fluid cells; unit spacing, rho = p = 1, periodic in y
 
 struct ChannelRun {
     double mass0 = 0.0, mass = 0.0;    // fluid mass in the channel, start and end
