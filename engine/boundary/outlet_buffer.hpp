@@ -2,12 +2,20 @@
 // Pressure outlets as a buffer of ghosts that moves with the gas (in the manner of the open
 // boundaries of Tafuni et al. 2018, Comput. Methods Appl. Mech. Engrg. 342, 604), so that an
 // outlet neither holds gas back nor draws it out:
-// - state, after every density stage: p = p_a(x), the prescribed ambient pressure; e and v the
+// - state, after every density stage: p = p_a(x), the prescribed ambient pressure; rho and v the
 //   fluid's, extrapolated with zero normal gradient: a kernel-weighted mean over the fluid in
 //   reach, layer by layer outward (each layer also averages the layers inside it), so that every
-//   ghost of a column has the velocity of the gas at the face; rho = p / ((gamma - 1) e). Like
-//   any outlet that fixes the pressure, it reflects sound as an open pipe end does, with the
-//   opposite sign (test: 35-65 % of a pulse's amplitude comes back);
+//   ghost of a column has the velocity of the gas at the face; e = p / ((gamma - 1) rho). (Under
+//   gravity what is extrapolated is rho / p_a(x), which a hydrostatic isothermal ambient holds
+//   constant.) Why
+//   rho and not e: the pressure force between a particle and a ghost goes as p/rho^2 (SPH) or
+//   p* (1/rho_a^2 + 1/rho_b^2) (GSPH, RSPH), so a ghost pushes like a gas at p_a only when its
+//   density is the gas's. Ghosts that took the gas's e were denser than gas that had expanded
+//   below p_a (rho = p_a / ((gamma - 1) e) > rho_gas) and pushed less than it: gas below p_a was
+//   drawn out and gas above p_a held in, the opposite of an outlet (a 2D channel of SPH gas at
+//   0.9 p_a drained to 1 % of its mass; the default free jet's RSPH run fell to 68 kPa far from
+//   the jet by t = 3 s). Like any outlet that fixes the pressure, it reflects sound as an open
+//   pipe end does, with the opposite sign (test: 35-65 % of a pulse's amplitude comes back);
 // - motion: a ghost beyond one face moves along its normal with the normal part of its velocity
 //   (vhalf), so columns stay columns and move with the gas next to them: the gas is never squeezed
 //   against, or pulled away from, the ghosts; a ghost beyond two or more faces (an edge or corner)
@@ -95,13 +103,20 @@ struct OutletBuffer {
                 layer[i] = std::min(layers, static_cast<int>(distance_outside(p.x[i]) / spacing));
                 by_layer[static_cast<std::size_t>(layer[i])].push_back(static_cast<std::uint32_t>(i));
             }
+        // the density relative to the ambient pressure there, rho / p_a(x): what the ghosts
+        // extrapolate, so that an ambient in hydrostatic balance (isothermal: rho proportional
+        // to p_a) continues into the buffer unchanged; without gravity, plainly the density
+        std::vector<double> q(n, 0.0);
+        parallel_for(n, [&](std::size_t i) {
+            if (p.kind[i] == ParticleKind::fluid) q[i] = p.rho[i] / ambient_pressure(p.x[i]);
+        });
         for (int L = 0; L <= layers; ++L) {
             const auto& ghosts = by_layer[static_cast<std::size_t>(L)];
             parallel_for_blocks<GhostScratch>(ghosts.size(), parallel_grain,
                                               [&](std::size_t k0, std::size_t k1, GhostScratch& s) {
                                                   for (std::size_t k = k0; k < k1; ++k)
-                                                      ghost_state<Kernel>(p, domain, cand.list[ghosts[k]],
-                                                                          layer.data(), L, ghosts[k], gamma, s);
+                                                      ghost_state<Kernel>(p, domain, cand.list[ghosts[k]], layer.data(),
+                                                                          q.data(), L, ghosts[k], gamma, s);
                                               });
         }
     }
@@ -112,12 +127,13 @@ struct OutletBuffer {
         std::vector<double> r, w;
     };
 
-    // Ghost g of layer L: the kernel-weighted mean e and v over the partners in reach. The weights
-    // are evaluated together (the kernel's array form, which vectorises), the sums one by one in
-    // list order.
+    // Ghost g of layer L: the kernel-weighted mean of q = rho / p_a(x) and of v over the partners
+    // in reach, and rho = p_a q at the ghost. The weights are evaluated together (the kernel's
+    // array form, which vectorises), the sums one by one in list order.
     template <class Kernel>
     void ghost_state(Particles<D>& p, const Box<D>& domain, const std::vector<std::uint32_t>& list,
-                     const std::int32_t* layer, int L, std::size_t g, double gamma, GhostScratch& s) const {
+                     const std::int32_t* layer, double* q, int L, std::size_t g, double gamma,
+                     GhostScratch& s) const {
         s.f.resize(list.size());
         s.r.resize(list.size());
         s.w.resize(list.size());
@@ -131,20 +147,21 @@ struct OutletBuffer {
         }
         Kernel::w(s.r.data(), m, p.h[g], s.w.data());
         const double* w = s.w.data();
-        double sw = 0.0, se = 0.0;
+        double sw = 0.0, sq = 0.0;
         Vec<D> sv = Vec<D>::Zero();
         for (std::size_t k = 0; k < m; ++k) {
             const std::uint32_t f = s.f[k];
             sw += w[k];
-            se += w[k] * p.e[f];
+            sq += w[k] * q[f];
             sv += w[k] * p.v[f];
         }
+        p.p[g] = ambient_pressure(p.x[g]);
         if (sw > 0.0) {
-            p.e[g] = se / sw;
+            p.rho[g] = p.p[g] * (sq / sw);
             p.v[g] = sv / sw;
         }
-        p.p[g] = ambient_pressure(p.x[g]);
-        p.rho[g] = p.p[g] / ((gamma - 1.0) * p.e[g]);
+        q[g] = p.rho[g] / p.p[g];
+        p.e[g] = p.p[g] / ((gamma - 1.0) * p.rho[g]);
         p.c[g] = std::sqrt(gamma * p.p[g] / p.rho[g]);
         const int k = face_axis(p.x[g]);
         p.vhalf[g] = Vec<D>::Zero();

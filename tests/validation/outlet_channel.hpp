@@ -21,15 +21,17 @@ struct ChannelRun {
     double max_dv = 0.0, max_dp = 0.0;  // largest |v - U| and |p - 1| of the fluid at the end
     double dp_near = 0.0;               // the |p - 1| of largest size within 4 to 14 spacings of either end, signed
     double mean_p = 0.0, rms_v = 0.0;  // of the fluid at the end
+    double mean_vx = 0.0;              // of the fluid at the end (a drift through the channel)
     std::uint64_t left = 0, entered = 0;
     std::size_t steps = 0;
 };
 
 // pulse: amplitude of a Gaussian pressure bump (width 3) at the channel's middle, made by the
 // internal energy at uniform density; noise: a random velocity of +-noise per component added to
-// the fluid (fixed seed).
+// the fluid (fixed seed); p_fluid: the fluid's pressure at the start (at uniform density), against
+// an ambient pressure of 1.
 inline ChannelRun run_channel(rsph::SchemeKind kind, double U, double t_end, bool buffer, double pulse = 0.0,
-                              double noise = 0.0) {
+                              double noise = 0.0, double p_fluid = 1.0) {
     using Context = rsph::StepContext<2>;
     Context ctx;
     ctx.scheme.kind = kind;
@@ -79,7 +81,7 @@ inline ChannelRun run_channel(rsph::SchemeKind kind, double U, double t_end, boo
     for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
         if (ctx.parts.kind[i] != rsph::ParticleKind::fluid) ctx.parts.h[i] = h_fluid;
         const double dx = (ctx.parts.x[i][0] - 0.5 * nx) / 3.0;
-        ctx.parts.p[i] = ctx.parts.kind[i] == rsph::ParticleKind::fluid ? 1.0 + pulse * std::exp(-dx * dx) : 1.0;
+        ctx.parts.p[i] = ctx.parts.kind[i] == rsph::ParticleKind::fluid ? p_fluid + pulse * std::exp(-dx * dx) : 1.0;
         ctx.parts.e[i] = ctx.parts.p[i] / ((gamma_air - 1.0) * ctx.parts.rho[i]);
         ctx.parts.c[i] = std::sqrt(gamma_air * ctx.parts.p[i] / ctx.parts.rho[i]);
     }
@@ -110,12 +112,14 @@ inline ChannelRun run_channel(rsph::SchemeKind kind, double U, double t_end, boo
         ++n;
         r.mean_p += ctx.parts.p[i];
         r.rms_v += ctx.parts.v[i].squaredNorm();
+        r.mean_vx += ctx.parts.v[i][0];
         r.max_dv = std::max(r.max_dv, (ctx.parts.v[i] - rsph::Vec<2>(U, 0.0)).norm());
         r.max_dp = std::max(r.max_dp, std::abs(ctx.parts.p[i] - 1.0));
         const double d = std::min(ctx.parts.x[i][0], nx - ctx.parts.x[i][0]);
         if (d >= 4.0 && d < 14.0 && std::abs(ctx.parts.p[i] - 1.0) > std::abs(r.dp_near)) r.dp_near = ctx.parts.p[i] - 1.0;
     }
     r.mean_p /= static_cast<double>(n);
+    r.mean_vx /= static_cast<double>(n);
     r.rms_v = std::sqrt(r.rms_v / static_cast<double>(n));
     return r;
 }

@@ -1,9 +1,9 @@
 // Pressure outlets (boundary/outlet_buffer.hpp), in 2D: a uniform flow through a channel whose
 // two ends are outlets stays uniform (the buffer lets gas out at one end and in at the other
 // at the ambient pressure, neither holding it back nor drawing it out); gas at rest stays at rest;
-// sound comes back with the opposite sign, as from an open pipe end; ghosts frozen at the
-// ambient state at rest, with the fluid that leaves removed (the scheme before the buffer),
-// close the channel.
+// sound comes back with the opposite sign, as from an open pipe end; gas below or above the
+// ambient pressure returns toward it; ghosts frozen at the ambient state at rest, with the fluid
+// that leaves removed (the scheme before the buffer), close the channel.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -71,6 +71,34 @@ TEST_CASE("outlets: like an open pipe end, an outlet reflects sound with the opp
     const ChannelRun frozen = run_channel(rsph::SchemeKind::rsph, 0.0, 30.0, false, 0.02);
     MESSAGE("frozen ghosts: reflected pulse " << frozen.dp_near);
     CHECK(frozen.dp_near > 0.3 * 0.01);
+}
+
+// The outlet is where the gas meets the ambient pressure: gas in the channel below p_a must draw
+// ambient gas in and gas above it must flow out, both back toward p_a. Ghosts that took the gas's
+// internal energy instead of its density (the buffer before 2026-12-17) did the opposite: their
+// density p_a / ((gamma - 1) e) was above that of gas expanded below p_a, so they pushed less
+// than it (boundary/outlet_buffer.hpp). Measured with those ghosts at t = 100, from 0.9 / 1.1:
+// SPH 0.107 (mass 0.18 of the start: the channel drained) / 1.267; RSPH 0.962 / 1.039; GSPH
+// 0.942 / 1.024. With the gas's density: SPH 0.941 / 1.047, RSPH 0.947 / 1.020, GSPH 0.952 /
+// 1.014, and the mass goes the way it should: up by two columns (32 particles) from 0.9, down
+// by two from 1.1. So this catches SPH's failure; RSPH and GSPH, where the old ghosts' error was
+// about half as strong (p* (1/rho_a^2 + 1/rho_b^2)), still passed it by t = 100; their failure
+// showed in 3D (the free jet: README, Open points).
+TEST_CASE("outlets: gas below or above the ambient pressure returns toward it") {
+    using Case = std::pair<std::string, rsph::SchemeKind>;
+    for (const auto& [name, kind] : {Case{"rsph", rsph::SchemeKind::rsph}, Case{"gsph", rsph::SchemeKind::gsph},
+                                     Case{"sph", rsph::SchemeKind::sph}}) {
+        for (const double p0 : {0.9, 1.1}) {
+            CAPTURE(name);
+            CAPTURE(p0);
+            const ChannelRun r = run_channel(kind, 0.0, 100.0, true, 0.0, 0.0, p0);
+            MESSAGE(name << " from p = " << p0 << ": mean p " << r.mean_p << ", mass " << r.mass / r.mass0
+                         << " of the start, " << r.left << " out, " << r.entered << " in");
+            CHECK(std::abs(r.mean_p - 1.0) < 0.07);
+            if (p0 < 1.0) CHECK(r.mass > r.mass0);
+            else CHECK(r.mass < r.mass0);
+        }
+    }
 }
 
 // Gas that crosses an outlet face back and forth must not leave a new ghost at the same far
