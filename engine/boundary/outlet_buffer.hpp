@@ -5,16 +5,16 @@
 // - state, after every density stage: p = p_a(x), the prescribed ambient pressure; rho and v the
 //   fluid's, extrapolated with zero normal gradient: a kernel-weighted mean over the fluid in
 //   reach, layer by layer outward (each layer also averages the layers inside it), so that every
-//   ghost of a column has the velocity of the gas at the face; e = p / ((gamma - 1) rho). (Under
+//   ghost of a column has the velocity of the gas at the face; e = p / ((gamma - 1) rho). Under
 //   gravity what is extrapolated is rho / p_a(x), which a hydrostatic isothermal ambient holds
-//   constant.) Why
-//   rho and not e: the pressure force between a particle and a ghost goes as p/rho^2 (SPH) or
-//   p* (1/rho_a^2 + 1/rho_b^2) (GSPH, RSPH), so a ghost pushes like a gas at p_a only when its
-//   density is the gas's. Ghosts that took the gas's e were denser than gas that had expanded
-//   below p_a (rho = p_a / ((gamma - 1) e) > rho_gas) and pushed less than it: gas below p_a was
-//   drawn out and gas above p_a held in, the opposite of an outlet (a 2D channel of SPH gas at
-//   0.9 p_a drained to 1 % of its mass; the default free jet's RSPH run fell to 68 kPa far from
-//   the jet by t = 3 s). Like any outlet that fixes the pressure, it reflects sound as an open
+//   constant. Why rho and not e: the pressure force between a particle and a ghost goes as
+//   p/rho^2 (SPH) or p* (1/rho_a^2 + 1/rho_b^2) (GSPH, RSPH), so a ghost pushes like gas at p_a
+//   only when its density is the gas's. Ghosts that took the gas's e (until commit 3f4b04a) were
+//   denser than gas that had expanded below p_a (rho = p_a / ((gamma - 1) e) > rho_gas) and
+//   pushed less than it: gas below p_a was drawn out and gas above p_a held in, the opposite of
+//   an outlet (a 2D channel of SPH gas at 0.9 p_a drained to 1 % of its mass by t = 200; on the
+//   small free-jet preset RSPH's ambient far from the jet fell to 90.3 kPa by 0.8 s, 100.0 kPa
+//   with these ghosts). Like any outlet that fixes the pressure, it reflects sound as an open
 //   pipe end does, with the opposite sign (test: 35-65 % of a pulse's amplitude comes back);
 // - motion: a ghost beyond one face moves along its normal with the normal part of its velocity
 //   (vhalf), so columns stay columns and move with the gas next to them: the gas is never squeezed
