@@ -4,7 +4,9 @@
 usage: free_jet_record.py RUN_DIR DEST_DIR
 Copies RUN_DIR's summary.json and jet_front.csv to DEST_DIR and writes, for every snapshot, the
 slab the figures show (-9 m < y < 9 m) as DEST_DIR/slab_<time>.npz: x and z (float32) and Origin
-(int8) of its fluid particles. plot_free_jet.py reads a recorded run like a run folder.
+(int8) of its fluid particles, and the ambient check of every snapshot as DEST_DIR/ambient.csv
+(free_jet_ambient.py, which prints it for a record). plot_free_jet.py reads a recorded run like a
+run folder.
 Why: the five default runs take about 8 hours on 2 cores, longer than one sitting, and a sitting
 may not find the previous one's run folders; a recorded run (with its build_id) survives in git.
 Refuses a run that did not end with status ok at its t_end.
@@ -17,6 +19,9 @@ import glob
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import free_jet_ambient  # noqa: E402
 
 SLAB = 9.0  # m, half-width of the slab of Figs. 12-13
 
@@ -54,6 +59,7 @@ def main():
         np.savez_compressed(os.path.join(tmp, f"slab_{t:g}.npz"), time=np.float64(t),
                             x=x[keep, 0].astype(np.float32), z=x[keep, 2].astype(np.float32),
                             origin=origin[keep].astype(np.int8))
+    free_jet_ambient.write_csv(free_jet_ambient.run_rows(src), os.path.join(tmp, "ambient.csv"))
     shutil.rmtree(dest, ignore_errors=True)
     os.rename(tmp, dest)
     size = sum(os.path.getsize(p) for p in glob.glob(os.path.join(dest, "*")))

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """A recorded free-jet run (cases/free_jet_record.py) holds the run's slab of every snapshot, and
-plot_free_jet.py gives the same table from it as from the run folder; an unfinished run is refused
-and leaves nothing behind.  usage: check_free_jet_record.py RUN_DIR"""
+plot_free_jet.py gives the same table from it as from the run folder, its ambient.csv holds the
+ambient check of every snapshot (free_jet_ambient.py prints the same table from the record as from
+the run); an unfinished run is refused and leaves nothing behind.  usage: check_free_jet_record.py RUN_DIR"""
 import json
 import os
 import shutil
@@ -33,6 +34,12 @@ try:
             assert np.array_equal(r["origin"], o[keep]), snap
             last_has_jet = bool((r["origin"] == 1).any())
     assert last_has_jet, "no jet gas in the last slab"
+    amb = os.path.join(cases, "free_jet_ambient.py")
+    with open(os.path.join(rec, "ambient.csv")) as f:
+        assert sum(1 for _ in f) == len(snaps) + 1, "ambient.csv: not one row per snapshot"
+    from_run, from_record = (subprocess.run([sys.executable, amb, d], check=True, capture_output=True,
+                                            text=True).stdout for d in (run, rec))
+    assert from_run == from_record and from_run.count("\n") == len(snaps) + 2, (from_run, from_record)
     table = subprocess.run([sys.executable, os.path.join(cases, "plot_free_jet.py"), work, "run", "recorded"],
                            check=True, capture_output=True, text=True).stdout
     rows = [line.split("|")[1:-1] for line in table.splitlines() if line.startswith("| 0")]
