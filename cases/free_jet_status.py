@@ -3,9 +3,10 @@
 
 usage: free_jet_status.py OUT_DIR [T_END]   (T_END: default, the latest t_end of any run, the
                                              comparison's end even while it goes in stages)
-One line per run: done (steps, wall time summed over its sittings), in progress (time, step and
-wall time of its last checkpoint, and an ETA from its own pace so far), started (no checkpoint
-yet), or not started. Then the jet-front distances [m] the runs have reached so far, one row per
+One line per run: done (steps, wall time summed over its sittings), stopped (a finished run or its
+record that ended before T_END, e.g. at an earlier stage, with no checkpoint to go on from), in
+progress (time, step and wall time of its last checkpoint, and an ETA from its own pace so far),
+started (no checkpoint yet), or not started. Then the jet-front distances [m] the runs have reached so far, one row per
 output time (from each run's jet_front.csv, which grows as a run goes), so that the orderings can
 be watched while the comparison is under way. Reads only summary.json, jet_front.csv and the JSON
 header of checkpoint.bin, so it is cheap while the runs go on.
@@ -60,7 +61,12 @@ def main():
                 print(f"{run:9s} done: t = {s['time']:g} s, {s['steps']} steps, {wall:,.0f} s of wall time")
                 continue
         ckpt = os.path.join(d, "checkpoint.bin")
-        if os.path.exists(ckpt):
+        if os.path.exists(summary) and not os.path.exists(ckpt) and s.get("status") == "ok":
+            # a record of a run that ended at an earlier stage (its own t_end then)
+            wall = s.get("wall_seconds_total", s.get("wall_seconds", 0.0))
+            print(f"{run:9s} stopped at t = {s['time']:g} s, {s['steps']} steps, {wall:,.0f} s of wall time; "
+                  f"not yet run to t = {t_end:g} s")
+        elif os.path.exists(ckpt):
             m = checkpoint_header(ckpt)
             t_end = t_arg if t_arg is not None else m["parameters"]["t_end"]
             t, wall = m["time"], m["wall_seconds"]

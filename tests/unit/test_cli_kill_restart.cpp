@@ -17,11 +17,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// stdout of cases/free_jet_status.py on `out` (the comparison's layout: out/<run>/).
-std::string comparison_status(const fs::path& out) {
+// stdout of cases/free_jet_status.py on `out` (the comparison's layout: out/<run>/), with an
+// optional T_END argument.
+std::string comparison_status(const fs::path& out, const std::string& t_end = "") {
     const fs::path log = out / "status.txt";
     const std::string cmd = "/usr/bin/python3 '" + std::string(RSPH_SOURCE_DIR) + "/cases/free_jet_status.py' '" +
-                            out.string() + "' > '" + log.string() + "' 2>&1";
+                            out.string() + "' " + t_end + " > '" + log.string() + "' 2>&1";
     if (std::system(cmd.c_str()) != 0) return "failed";
     std::ifstream is(log);
     return std::string(std::istreambuf_iterator<char>(is), {});
@@ -90,5 +91,11 @@ TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart complet
     CHECK(done.find("rsph      done: t = 0.05 s") != std::string::npos);
     CHECK(done.find("| t [s] | rsph |") != std::string::npos);  // the fronts so far, one row per output time
     CHECK(done.find("| 0.05 | ") != std::string::npos);
+    // a record of an earlier stage (no checkpoint) seen against a later end time
+    fs::remove(dir / "rsph" / "checkpoint.bin");
+    const std::string staged = comparison_status(dir, "0.1");
+    CAPTURE(staged);
+    CHECK(staged.find("rsph      stopped at t = 0.05 s") != std::string::npos);
+    CHECK(staged.find("not yet run to t = 0.1 s") != std::string::npos);
     fs::remove_all(dir);
 }
