@@ -28,12 +28,22 @@ def _stat(f, a, *args):
     return float(f(a, *args)) if a.size else float("nan")
 
 
+def read_snapshot(path):
+    """What the ambient check needs of one snapshot: time, box, and x, v, Origin, pressure."""
+    with h5py.File(path, "r") as f:
+        return {"t": float(f["Header"].attrs["Time"]), "box": f["Header"].attrs["BoxSize"],
+                "x": f["PartType0/Coordinates"][:], "v": f["PartType0/Velocities"][:],
+                "o": f["PartType0/Origin"][:], "p": f["PartType0/Pressures"][:]}
+
+
 def snapshot_row(path, r_far=40.0):
     """The numbers above for one snapshot, keyed by FIELDS."""
-    with h5py.File(path, "r") as f:
-        x, v = f["PartType0/Coordinates"][:], f["PartType0/Velocities"][:]
-        o, p = f["PartType0/Origin"][:], f["PartType0/Pressures"][:]
-        t, box = float(f["Header"].attrs["Time"]), f["Header"].attrs["BoxSize"]
+    return row(read_snapshot(path), r_far)
+
+
+def row(snap, r_far=40.0):
+    """The numbers above for a snapshot read by read_snapshot."""
+    t, box, x, v, o, p = (snap[k] for k in ("t", "box", "x", "v", "o", "p"))
     far = (o == 0) & (np.hypot(x[:, 0], x[:, 1]) > r_far)
     speed = np.linalg.norm(v[far], axis=1)
     near = (o == 0) & (np.maximum(np.abs(x[:, 0]) - box[0] / 2, np.abs(x[:, 1]) - box[1] / 2) > -SIDE)

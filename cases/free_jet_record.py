@@ -17,7 +17,6 @@ import shutil
 import sys
 import glob
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -50,16 +49,16 @@ def main():
     os.makedirs(tmp)
     shutil.copy(summary_path, tmp)
     shutil.copy(os.path.join(src, "jet_front.csv"), tmp)
-    for snap in snaps:
-        with h5py.File(snap, "r") as f:
-            t = float(f["Header"].attrs["Time"])
-            x = f["PartType0/Coordinates"][:]
-            origin = f["PartType0/Origin"][:]
+    rows = []
+    for path in snaps:  # each snapshot read once, for its slab and its ambient row
+        snap = free_jet_ambient.read_snapshot(path)
+        t, x, origin = snap["t"], snap["x"], snap["o"]
+        rows.append(free_jet_ambient.row(snap))
         keep = (x[:, 1] > -SLAB) & (x[:, 1] < SLAB)
         np.savez_compressed(os.path.join(tmp, f"slab_{t:g}.npz"), time=np.float64(t),
                             x=x[keep, 0].astype(np.float32), z=x[keep, 2].astype(np.float32),
                             origin=origin[keep].astype(np.int8))
-    free_jet_ambient.write_csv(free_jet_ambient.run_rows(src), os.path.join(tmp, "ambient.csv"))
+    free_jet_ambient.write_csv(rows, os.path.join(tmp, "ambient.csv"))
     shutil.rmtree(dest, ignore_errors=True)
     os.rename(tmp, dest)
     size = sum(os.path.getsize(p) for p in glob.glob(os.path.join(dest, "*")))
