@@ -5,6 +5,8 @@
 # Prints one line per setting: L1(rho) at m = 0.003, the three level-to-level orders and the
 # least-squares slope over the four levels.
 # Usage: cases/convergence_scan.sh [OUT_DIR]     (about 3 minutes on 2 cores)
+# RSPH_SCAN_WIDE=1 scans a wider grid (h_factor 0.95-1.3, cfl 0.15-0.3, sample_range 0.4-1.0: 224
+# settings) over five levels (to m = 0.000375), one thread each: about 40 minutes beside a run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tests/setup.sh"
@@ -15,8 +17,8 @@ run() {  # run TAG KEY=VALUE...
     local tag=$1; shift
     local sets=()
     for kv in "$@"; do sets+=(--set "$kv"); done
-    "$root/build/rsph" converge "$root/cases/shock_tube_test1.yaml" --mass 0.006 --levels 4 --schemes rsph \
-        "${sets[@]}" --out "$out/$tag" > /dev/null
+    "$root/build/rsph" converge "$root/cases/shock_tube_test1.yaml" --mass 0.006 --levels "$levels" --schemes rsph \
+        "${sets[@]}" "${threads[@]}" --out "$out/$tag" > /dev/null
     /usr/bin/python3 - "$out/$tag/convergence.csv" "$*" <<'EOF'
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
@@ -30,14 +32,20 @@ print("%-58s %.5f   %s   %.3f" % (sys.argv[2], e[1], " ".join("%.3f" % o for o i
 EOF
 }
 
-printf "%-58s %-9s %-19s %s\n" "setting" "L1(0.003)" "orders" "fit"
-for hf in 1.0 1.1 1.2; do
-    for cfl in 0.2 0.25; do
-        for w in 0.5 0.6 0.7 0.8; do
+levels=4 threads=() hfs="1.0 1.1 1.2" cfls="0.2 0.25" ws="0.5 0.6 0.7 0.8"
+if [ "${RSPH_SCAN_WIDE:-0}" = 1 ]; then
+    levels=5 threads=(--threads 1) hfs="0.95 1.0 1.05 1.1 1.15 1.2 1.25 1.3" cfls="0.15 0.2 0.25 0.3"
+    ws="0.4 0.5 0.6 0.7 0.8 0.9 1.0"
+fi
+printf "%-58s %-9s %-25s %s\n" "setting" "L1(0.003)" "orders" "fit"
+for hf in $hfs; do
+    for cfl in $cfls; do
+        for w in $ws; do
             run "h${hf}_cfl${cfl}_w${w}" h_factor=$hf cfl=$cfl rsph.sample_range=$w
         done
     done
 done
+[ "${RSPH_SCAN_WIDE:-0}" = 1 ] && exit 0
 for solver in roe exact; do
     run "h1.1_$solver" h_factor=1.1 riemann=$solver
 done
