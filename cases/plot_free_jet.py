@@ -6,7 +6,8 @@ usage: plot_free_jet.py OUT_DIR RUN [RUN ...]   (RUN: a folder under OUT_DIR wri
 Prints the Markdown table of jet-front distances (jet_front.csv of each run) and writes
 OUT_DIR/free_jet_slices.png: the slab -9 m < y < 9 m seen from the front at the paper's times
 1.5 s and 3.0 s where every run has them, else at the last two output times they share; jet gas
-(Origin 1) red, ambient blue; the view ends at 1.5 times the highest jet gas.
+(Origin 1) red, ambient blue, the jet-front distance of that time as a dashed line; the view ends
+at 1.5 times the highest jet gas.
 """
 import csv
 import glob
@@ -67,6 +68,18 @@ def slabs(d):
     return found
 
 
+def label(run):
+    """The comparison's run names as the paper writes them (sph_a0.3 -> SPH alpha = 0.3)."""
+    if run.startswith("sph_a"):
+        return f"SPH $\\alpha$ = {run[5:]}"
+    return {"gsph": "GSPH", "rsph": "RSPH"}.get(run, run)
+
+
+def front_at(run, t):
+    rows = [row for row in fronts[run] if abs(float(row["time"]) - t) < 1e-9]
+    return float(rows[0]["jet_front"]) if rows else None
+
+
 frames = {r: slabs(os.path.join(out, r)) for r in runs}
 common = sorted(set.intersection(*(set(f) for f in frames.values())))
 paper = [t for t in common if any(abs(t - p) < 1e-9 for p in (1.5, 3.0))]
@@ -90,7 +103,11 @@ for row, time in enumerate(shown):
             ax.scatter(x[s], z[s], s=2, c=colour, linewidths=0)
         ax.set_aspect("equal")
         ax.set_ylim(-0.02 * z_hi, z_hi)
-        ax.set_title(f"{r}, t = {t:g} s", fontsize=9)
+        front = front_at(r, t)
+        if front is not None:  # the front is measured from the nozzle, at z = 0
+            ax.axhline(front, color="k", linestyle="--", linewidth=0.8)
+        ax.set_title(f"{label(r)}, t = {t:g} s" + (f"\nfront {front:.1f} m" if front is not None else ""),
+                     fontsize=9)
         ax.set_xlabel("x [m]")
         if col == 0:
             ax.set_ylabel("z [m]")
