@@ -6,7 +6,7 @@
 # least-squares slope over the four levels.
 # Usage: cases/convergence_scan.sh [OUT_DIR]     (about 3 minutes on 2 cores)
 # RSPH_SCAN_WIDE=1 scans a wider grid (h_factor 0.95-1.3, cfl 0.15-0.3, sample_range 0.4-1.0: 224
-# settings) over five levels (to m = 0.000375), one thread each: about 40 minutes beside a run.
+# settings) over five levels (to m = 0.000375), one thread each: 16 minutes here beside a free-jet run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tests/setup.sh"

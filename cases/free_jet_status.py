@@ -6,9 +6,9 @@ usage: free_jet_status.py OUT_DIR [T_END]   (T_END: default, the latest t_end of
 One line per run: done (steps, wall time summed over its sittings), stopped (a finished run or its
 record that ended before T_END, e.g. at an earlier stage, with no checkpoint to go on from), in
 progress (time, step and wall time of its last checkpoint, and an ETA from its own pace so far),
-started (no checkpoint yet), or not started. Then the jet-front distances [m] the runs have reached so far, one row per
-output time (from each run's jet_front.csv, which grows as a run goes), so that the orderings can
-be watched while the comparison is under way. Reads only summary.json, jet_front.csv and the JSON
+started (no checkpoint yet), or not started. Then the jet-front distances [m] the runs have
+reached so far, one row per output time (from each run's jet_front.csv, which grows as a run
+goes), so that the orderings can be watched while the comparison is under way. Reads only summary.json, jet_front.csv and the JSON
 header of checkpoint.bin, so it is cheap while the runs go on.
 """
 import csv
