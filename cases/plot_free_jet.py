@@ -11,6 +11,7 @@ at 1.5 times the highest jet gas.
 """
 import csv
 import glob
+import io
 import json
 import os
 import sys
@@ -20,6 +21,7 @@ import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from PIL import Image
 
 out, runs = sys.argv[1], sys.argv[2:]
 if not runs:
@@ -113,5 +115,17 @@ for row, time in enumerate(shown):
             ax.set_ylabel("z [m]")
 fig.tight_layout()
 path = os.path.join(out, "free_jet_slices.png")
-fig.savefig(path, dpi=90)
+buf = io.BytesIO()
+fig.savefig(buf, dpi=90)
+# The figure has a few flat colours and their antialiased blends: mapped onto a fixed palette of
+# those (not an adaptive one, which can drop the few red pixels of a young jet) it is a quarter of
+# the RGBA file.
+ramp = np.linspace(0.0, 1.0, 16)[:, None]
+white, black = np.ones(3), np.zeros(3)
+red, blue = (np.array(matplotlib.colors.to_rgb(c)) for c in ("tab:red", "tab:blue"))
+palette = np.vstack([black + ramp * (white - black), red + ramp * (white - red), blue + ramp * (white - blue),
+                     red + ramp * (blue - red), black + ramp * (red - black), black + ramp * (blue - black)])
+pal = Image.new("P", (1, 1))
+pal.putpalette([int(round(255 * v)) for v in palette.ravel()])
+Image.open(buf).convert("RGB").quantize(palette=pal, dither=Image.Dither.NONE).save(path, optimize=True)
 print(f"wrote {path}")

@@ -5,7 +5,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libhdf5-dev doctest-dev
           libyaml-cpp-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev
-          python3-h5py python3-matplotlib python3-numpy)
+          python3-h5py python3-matplotlib python3-numpy python3-pil)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

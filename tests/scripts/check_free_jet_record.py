@@ -12,6 +12,7 @@ import tempfile
 
 import h5py
 import numpy as np
+from PIL import Image
 
 cases = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases")
 run = sys.argv[1]
@@ -44,7 +45,13 @@ try:
                            check=True, capture_output=True, text=True).stdout
     rows = [line.split("|")[1:-1] for line in table.splitlines() if line.startswith("| 0")]
     assert rows and all(r[1] == r[2] for r in rows), table
-    assert os.path.getsize(os.path.join(work, "free_jet_slices.png")) > 10000
+    # the figure is a real picture: panels of ambient (blue) and jet gas (red)
+    with Image.open(os.path.join(work, "free_jet_slices.png")) as im:
+        px = np.asarray(im.convert("RGB")).astype(int)
+    assert px.shape[0] > 200 and px.shape[1] > 400, px.shape  # two panels a row here
+    red = (px[..., 0] > 150) & (px[..., 1] < 90) & (px[..., 2] < 90)
+    blue = (px[..., 2] > 140) & (px[..., 0] < 90)
+    assert 0 < red.sum() < blue.sum(), (red.sum(), blue.sum())  # more ambient than jet gas
     # An unfinished run (here: its summary says failed) is refused with nothing written.
     with open(os.path.join(work, "run", "summary.json")) as f:
         s = json.load(f)
