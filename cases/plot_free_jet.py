@@ -123,8 +123,8 @@ fig.savefig(buf, dpi=90)
 ramp = np.linspace(0.0, 1.0, 16)[:, None]
 white, black = np.ones(3), np.zeros(3)
 red, blue = (np.array(matplotlib.colors.to_rgb(c)) for c in ("tab:red", "tab:blue"))
-palette = np.vstack([black + ramp * (white - black), red + ramp * (white - red), blue + ramp * (white - blue),
-                     red + ramp * (blue - red), black + ramp * (red - black), black + ramp * (blue - black)])
+pairs = ((black, white), (red, white), (blue, white), (red, blue), (black, red), (black, blue))
+palette = np.vstack([a + ramp * (b - a) for a, b in pairs])
 pal = Image.new("P", (1, 1))
 pal.putpalette([int(round(255 * v)) for v in palette.ravel()])
 Image.open(buf).convert("RGB").quantize(palette=pal, dither=Image.Dither.NONE).save(path, optimize=True)
