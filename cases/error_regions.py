@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Where a shock-tube run's L1(rho) error (eq. 34) comes from, wave by wave.
 
-usage: error_regions.py [--check] RUN_DIR [RUN_DIR ...]
+usage: error_regions.py [--check] [--fan] RUN_DIR [RUN_DIR ...]
 
 Each RUN_DIR is an `rsph run` output folder of a shock tube (far-field ends, no periodic wrap).
 Its final snapshot is compared with the exact Riemann solution of the states in its summary.json
@@ -12,6 +12,9 @@ L1 = (1/N) sum |rho_a - rho_exact(x_a)| is printed, and between consecutive fold
 from coarse to fine, each half the previous particle mass) the observed order of each share.
 The fixed windows hold the smeared jumps at every resolution, so a jump smeared over a fixed
 number of particles shows order 1 there.
+--fan: also print, per folder, the mean deviation from the exact left rarefaction inside its fan
+(the particles between the head and tail windows): of rho, of v, and of the entropy p/rho^gamma
+relative to the left state's (mean |.|), and the order of the mean |rho - rho_exact| there.
 --check: also require that the shares add up to the L1(rho) the engine wrote into summary.json
 (relative 1e-9), an independent check of its exact solution and of eq. (34); exit 1 if not.
 """
@@ -107,9 +110,38 @@ def analyse(d):
     return prm["mass"], names, shares, summary["l1"]["rho"]
 
 
+def fan_bias(d):
+    """(mean rho - rho_exact, mean v - v_exact, mean |entropy / entropy_L - 1|, mean |rho - rho_exact|)
+    over the particles inside the left rarefaction fan, outside the head and tail windows."""
+    with open(os.path.join(d, "summary.json")) as f:
+        prm = json.load(f)["parameters"]
+    snap = sorted(glob.glob(os.path.join(d, "snapshot_*.h5")))[-1]
+    with h5py.File(snap, "r") as f:
+        t = float(f["Header"].attrs["Time"])
+        x = f["PartType0/Coordinates"][:, 0] - prm["x_interface"]
+        rho = f["PartType0/Densities"][:]
+        v = f["PartType0/Velocities"][:, 0]
+        p = f["PartType0/Pressures"][:]
+    L = (prm["left.rho"], prm["left.v"], prm["left.p"])
+    g = prm["gamma"]
+    ex = Exact(L, (prm["right.rho"], prm["right.v"], prm["right.p"]), g)
+    edges, sample = ex.side(ex.L, ex.cL, -1)
+    if len(edges) != 2:
+        sys.exit(f"error_regions: {d}: the left wave is a shock, --fan needs a rarefaction")
+    half = 0.02 / 0.17 * t
+    inside = (x > edges[0] * t + half) & (x < edges[1] * t - half)
+    xi = x[inside] / t
+    u = 2 / (g + 1) * (ex.cL + 0.5 * (g - 1) * L[1] + xi)  # the fan's velocity (Toro 4.56)
+    ref = sample(xi)
+    s_l = L[2] / L[0] ** g
+    return ((rho[inside] - ref).mean(), (v[inside] - u).mean(),
+            np.abs(p[inside] / rho[inside] ** g / s_l - 1).mean(), np.abs(rho[inside] - ref).mean())
+
+
 def main(argv):
     check = "--check" in argv
-    argv = [a for a in argv if a != "--check"]
+    fan = "--fan" in argv
+    argv = [a for a in argv if a not in ("--check", "--fan")]
     if not argv:
         sys.exit(__doc__)
     rows = [analyse(d) for d in argv]
@@ -124,6 +156,13 @@ def main(argv):
     tot = [sum(r[2]) for r in rows]
     print(f"{'L1(rho)':<{width}} " + " ".join(f"{v:<11.3e}" for v in tot) + "  " +
           " ".join(f"{math.log2(a / b):5.2f}" for a, b in zip(tot, tot[1:])))
+    if fan:
+        biases = [fan_bias(d) for d in argv]
+        print("inside the fan: mean rho - rho_exact, mean v - v_exact, mean |entropy/entropy_L - 1|")
+        for d, (dr, dv, ds, _) in zip(argv, biases):
+            print(f"  {d}: {dr:+.2e} {dv:+.2e} {ds:.1e}")
+        print("  orders of mean |rho - rho_exact|: " +
+              " ".join(f"{math.log2(a[3] / b[3]):.2f}" for a, b in zip(biases, biases[1:])))
     if check:
         bad = [(d, t, r[3]) for d, t, r in zip(argv, tot, rows) if not abs(t - r[3]) <= 1e-9 * r[3]]
         for d, t, e in bad:

@@ -20,7 +20,8 @@ Particles<1> make_shock_tube(const ShockTubeSetup& s, double support_factor, Box
     box.hi[0] = s.x_max;
     box.periodic[0] = periodic;
 
-    double dxl = s.mass / s.left.rho, dxr = s.mass / s.right.rho;
+    const double f = s.spacing_factor;
+    double dxl = f * s.mass / s.left.rho, dxr = f * s.mass / s.right.rho;
     long nl = std::lround(std::floor((s.x_interface - s.x_min) / dxl));
     long nr = std::lround(std::floor((s.x_max - s.x_interface) / dxr));
     if (periodic) {
@@ -35,12 +36,12 @@ Particles<1> make_shock_tube(const ShockTubeSetup& s, double support_factor, Box
     Particles<1> p;
     std::uint64_t id = 0;
     auto add = [&](double x, const riemann::Primitive& w, double dx, ParticleKind kind) {
-        const double rho = s.mass / dx;  // the lattice density (== w.rho unless periodic adjusted it)
+        const double rho = f * s.mass / dx;  // the lattice density (== w.rho unless periodic adjusted it)
         const double e = eos.internal_energy(w.rho, w.p);
         Vec<1> pos, vel;
         pos[0] = x;
         vel[0] = w.u;
-        const std::size_t i = p.append(pos, vel, s.mass, rho, eos.pressure(rho, e), e, s.h_factor * dx, id++, kind);
+        const std::size_t i = p.append(pos, vel, s.mass, rho, eos.pressure(rho, e), e, s.h_factor * dx / f, id++, kind);
         p.c[i] = eos.sound_speed(rho, p.p[i]);
     };
     for (long i = nl + nb - 1; i >= 0; --i)

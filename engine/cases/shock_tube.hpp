@@ -22,13 +22,21 @@ struct ShockTubeSetup {
     double mass = 0.003;
     double h_factor = 0.9;
     TubeBoundary boundary = TubeBoundary::far_field;
+    // Lattice spacing = spacing_factor * mass / rho. With `match_density` (the default) the run
+    // sets it to the kernel's lattice density ratio (kernels/lattice_density.hpp), so that the
+    // density sum starts at left.rho and right.rho instead of above them by the lattice bias.
+    bool match_density = true;
+    double spacing_factor = 1.0;
 };
 
 // Boundary layers on each end, deep enough for the support of the particles next to them.
 int far_field_layers(double h_factor, double support_factor);
 
 // Fluid particles (and, for far_field, boundary particles) with IDs increasing in x, so the
-// canonical pair orientation (lower ID = left) agrees with the tube's orientation.
+// canonical pair orientation (lower ID = left) agrees with the tube's orientation. Spacing
+// s.spacing_factor * mass / rho on each side; every particle starts with the density
+// s.spacing_factor * mass / dx (the side's rho, the sum the density stage will find) and
+// h = h_factor * mass / rho, which boundary particles keep.
 Particles<1> make_shock_tube(const ShockTubeSetup& s, double support_factor, Box<1>& box);
 
 struct TubeSample {

@@ -2,7 +2,8 @@
 """The README's convergence tables (section "Convergence (Fig. 6)") state what the runs give:
 the table of `rsph converge` (L1(rho) to five decimals, observed orders to two, every scheme and
 level) and the split of RSPH's L1(rho) by waves (cases/error_regions.py: three significant
-digits, orders to two) of the RUN_DIRs, coarse to fine.
+digits, orders to two) of the RUN_DIRs, coarse to fine, with the bias inside the rarefaction fan
+of the finest (error_regions.py --fan).
 Usage: check_readme_convergence.py README.md convergence.csv RUN_DIR...  (exit 1 naming each mismatch)."""
 import csv
 import math
@@ -56,6 +57,22 @@ def check_regions(rows, run_dirs, errors):
             errors.append(f"wave table {row[0]}: README orders {row[-1]}, measured {orders}")
 
 
+def short(x, spec):
+    """x formatted as the README writes it: 8.5e-4, not 8.5e-04."""
+    return format(x, spec).replace("e-0", "e-").replace("e+0", "e+")
+
+
+def check_fan(readme, run_dir, errors):
+    """The README's numbers for the fan's bias at the finest level (error_regions.py --fan)."""
+    mass = error_regions.analyse(run_dir)[0]
+    drho, dv, dentropy, _ = error_regions.fan_bias(run_dir)
+    text = " ".join(open(readme).read().split())
+    want = (f"at m = {mass:g} {short(drho, '+.1e')} in rho, {short(dv, '+.2e')} in v, the entropy "
+            f"p/rho^gamma within {short(dentropy, '.1e')} of the left state's")
+    if want not in text:
+        errors.append(f"README should say: {want}")
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
@@ -81,6 +98,7 @@ def main():
         if row[-1] != orders:
             errors.append(f"{row[0]}: README orders {row[-1]}, measured {orders}")
     check_regions(tables[1], sys.argv[3:], errors)
+    check_fan(sys.argv[1], sys.argv[-1], errors)
     for e in errors:
         print(e)
     sys.exit(1 if errors else 0)
