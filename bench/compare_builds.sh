@@ -9,10 +9,12 @@
 # B_TUBE_SETS: extra arguments for RSPH_B's shock-tube runs only, for a B whose new key changes
 #   the tubes by default: B_TUBE_SETS="--set match_density=false" bench/compare_builds.sh OLD NEW
 #   checks that NEW still gives OLD's tubes with the key off.
+# A_CASES: the folder of case files for RSPH_A (default cases/), for an A older than a change to
+#   the case files: A_CASES=<checkout of A>/cases.
 # Exit status 0 when every run matches, 1 when one differs (its first differing field is printed).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-[ $# -ge 2 ] || { sed -n '2,12p' "$0" >&2; exit 2; }
+[ $# -ge 2 ] || { sed -n '2,14p' "$0" >&2; exit 2; }
 bins=("$1" "$2")
 for b in "${bins[@]}"; do [ -x "$b" ] || { echo "compare_builds.sh: $b is not an executable" >&2; exit 2; }; done
 out="${3:-$(mktemp -d)}"
@@ -39,7 +41,9 @@ for r in "${runs[@]}"; do
     extra=""
     [ "$i" = 1 ] && [[ "$name" == test* ]] && extra="${B_TUBE_SETS:-}"
     # shellcheck disable=SC2086
-    "${bins[$i]}" run "$case" --quiet --threads 2 --out "$out/$i/$name" $args $extra > /dev/null
+    c="$case"
+    [ "$i" = 0 ] && [ -n "${A_CASES:-}" ] && c="$A_CASES/$(basename "$case")"
+    "${bins[$i]}" run "$c" --quiet --threads 2 --out "$out/$i/$name" $args $extra > /dev/null
   done
   if /usr/bin/python3 "$root/bench/compare_snapshots.py" "$out/0/$name" "$out/1/$name"; then
     echo "$name: bitwise the same"

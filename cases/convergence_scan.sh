@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # RSPH's observed convergence order on Test 1 (m = 0.006 ... 0.00075, four levels) over a grid of
 # the settings that move it: h_factor, cfl, rsph.sample_range and the Riemann solver. It backs the
-# README's statement that no setting of these keys brings all three orders to 1 (see Convergence).
+# README's statements on which settings bring all three orders to 1 (see Convergence).
 # Prints one line per setting: L1(rho) at m = 0.003, the three level-to-level orders and the
 # least-squares slope over the four levels.
-# Usage: cases/convergence_scan.sh [OUT_DIR]     (about 3 minutes on 2 cores)
-# RSPH_SCAN_WIDE=1 scans a wider grid (h_factor 0.95-1.3, cfl 0.15-0.3, sample_range 0.4-1.0: 224
-# settings) over five levels (to m = 0.000375), one thread each: 16 minutes here beside a free-jet run.
+# Usage: cases/convergence_scan.sh [OUT_DIR]     (about 1 minute on 2 cores)
+# RSPH_SCAN_WIDE=1 scans a wider grid (h_factor 0.8-1.2, cfl 0.15-0.3, sample_range 0.4-1.0: 224
+# settings) over five levels (to m = 0.000375), one thread each: about 17 minutes here.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tests/setup.sh"
@@ -32,9 +32,9 @@ print("%-58s %.5f   %s   %.3f" % (sys.argv[2], e[1], " ".join("%.3f" % o for o i
 EOF
 }
 
-levels=4 threads=() hfs="1.0 1.1 1.2" cfls="0.2 0.25" ws="0.5 0.6 0.7 0.8"
+levels=4 threads=() hfs="0.85 0.9 0.95" cfls="0.2 0.25 0.3" ws="0.5 0.6 0.7 0.8"
 if [ "${RSPH_SCAN_WIDE:-0}" = 1 ]; then
-    levels=5 threads=(--threads 1) hfs="0.95 1.0 1.05 1.1 1.15 1.2 1.25 1.3" cfls="0.15 0.2 0.25 0.3"
+    levels=5 threads=(--threads 1) hfs="0.8 0.85 0.9 0.95 1.0 1.05 1.1 1.2" cfls="0.15 0.2 0.25 0.3"
     ws="0.4 0.5 0.6 0.7 0.8 0.9 1.0"
 fi
 printf "%-58s %-9s %-25s %s\n" "setting" "L1(0.003)" "orders" "fit"
@@ -47,5 +47,5 @@ for hf in $hfs; do
 done
 [ "${RSPH_SCAN_WIDE:-0}" = 1 ] && exit 0
 for solver in roe exact; do
-    run "h1.1_$solver" h_factor=1.1 riemann=$solver
+    run "cfl0.2_w0.7_$solver" cfl=0.2 rsph.sample_range=0.7 riemann=$solver
 done

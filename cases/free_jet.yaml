@@ -14,3 +14,7 @@ t_end: 3.0
 output.interval: 0.5
 checkpoint.interval: 0.1
 scheme: rsph
+# The recorded runs (cases/results/free_jet) predate the calibrated kernel gradient: this file keeps
+# eq. (20)'s plain gradient so that it reproduces them; `--set kernel_gradient=calibrated` runs the
+# jet with the calibrated one (README "Smoothing length").
+kernel_gradient: plain

@@ -12,3 +12,5 @@ t_end: 0.4
 output.interval: 0.1
 checkpoint.interval: 0.1
 scheme: rsph
+# Plain kernel gradient, like cases/free_jet.yaml, whose recorded runs predate the calibrated one.
+kernel_gradient: plain

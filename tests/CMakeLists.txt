@@ -17,11 +17,11 @@ add_test(NAME validation COMMAND rsph_validation_tests)
 # and RSPH's L1 split by waves (cases/error_regions.py) over runs at the same five masses. (The
 # Table 1 tables are checked by the validation test that runs those cases.)
 add_test(NAME convergence_run COMMAND rsph converge ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --mass 0.006
-         --levels 5 --schemes rsph,sph,gsph,gsph-roe,gsph2 --set h_factor=1.1 --out ${CMAKE_CURRENT_BINARY_DIR}/convergence)
+         --levels 5 --schemes rsph,sph,gsph,gsph-roe,gsph2 --set cfl=0.2 --set rsph.sample_range=0.7 --out ${CMAKE_CURRENT_BINARY_DIR}/convergence)
 set(RSPH_REGION_RUNS)
 foreach(mass 0.006 0.003 0.0015 0.00075 0.000375)
   add_test(NAME convergence_run_m${mass} COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --quiet
-           --set mass=${mass} --set h_factor=1.1 --out ${CMAKE_CURRENT_BINARY_DIR}/convergence/m${mass})
+           --set mass=${mass} --set cfl=0.2 --set rsph.sample_range=0.7 --out ${CMAKE_CURRENT_BINARY_DIR}/convergence/m${mass})
   set_tests_properties(convergence_run_m${mass} PROPERTIES FIXTURES_SETUP convergence)
   list(APPEND RSPH_REGION_RUNS ${CMAKE_CURRENT_BINARY_DIR}/convergence/m${mass})
 endforeach()

@@ -13,6 +13,7 @@ void add_scheme_keys(io::Schema& s) {
     k.push_back(io::key("gamma", KeyType::real, "1.4", "ratio of specific heats of the ideal gas").greater_than(1.0));
     k.push_back(io::key("cfl", KeyType::real, "0.25", "dt = cfl * min h / vsig, vsig = c_a + c_b - 3 min(0, v_ab.x_ab/r)").greater_than(0.0).at_most(1.0));
     k.push_back(io::key("h_factor", KeyType::real, "0.9", "h = h_factor * (m/rho)^(1/d), iterated with the density sum").greater_than(0.0));
+    k.push_back(io::key("kernel_gradient", KeyType::string, "calibrated", "calibrated: kernel gradients divided by their lattice error, so the SPH gradient of a linear field on a uniform lattice is exact (1.1 % at h_factor 0.9 in 1D); plain: eq. (20) as it is").one_of({"calibrated", "plain"}));
     k.push_back(io::key("h_tolerance", KeyType::real, "1e-10", "relative residual of the h-rho iteration").greater_than(0.0));
     k.push_back(io::key("h_max_iterations", KeyType::integer, "60", "iterations of the h-rho Newton solve").at_least(1.0));
     k.push_back(io::key("sph.alpha", KeyType::real, "1.0", "Monaghan viscosity alpha, eq. (17)").at_least(0.0));
@@ -43,7 +44,7 @@ SchemeConfig scheme_from_params(const io::Params& p) {
     c.rsph.sequence = *riemann::parse_sequence_kind(p.string("rsph.sequence"));
     c.rsph.seed = static_cast<std::uint64_t>(p.integer("rsph.seed"));
     c.rsph.sample_range = p.real("rsph.sample_range");
-    return c;
+    return c;  // gradient_scale: configure_step() (it needs the kernel and h_factor)
 }
 
 DensityParams density_from_params(const io::Params& p) {

@@ -182,7 +182,7 @@ struct StepContext {
     // reads x, v, m, rho, p, lists; writes gradients (GSPH order 2 only)
     void stage_gradients() {
         if (!uses_gradients()) return;
-        timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, candidates, gradients); });
+        timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, candidates, gradients, scheme.gradient_scale); });
     }
     // One epsilon per step (Sec. 3.2), a pure function of the step number so restarts repeat it.
     double sample_epsilon() const {

@@ -1,6 +1,7 @@
 #pragma once
 // SPH gradients of rho, p and v for GSPH order 2:
-//   grad f_a = sum_b (m_b / rho_b) (f_b - f_a) grad_a W(x_ab, h_a).
+//   grad f_a = sum_b (m_b / rho_b) (f_b - f_a) grad_a W(x_ab, h_a),
+// the kernel gradient times the scheme's gradient_scale (schemes/scheme_config.hpp).
 // Boundary particles carry a uniform far-field state: their gradients are zero.
 #include <cstdint>
 #include <vector>
@@ -37,7 +38,8 @@ struct GradientScratch {
 template <int D, class Kernel>
 [[RSPH_VECTOR_CLONES]] void primitive_gradients_range(const Particles<D>& parts, const Box<D>& box,
                                                       const NeighbourCandidates& nb, std::size_t begin, std::size_t end,
-                                                      GradientScratch<D>& s, PrimitiveGradients<D>& grad) {
+                                                      GradientScratch<D>& s, PrimitiveGradients<D>& grad,
+                                                      double gradient_scale) {
     for (std::size_t i = begin; i < end; ++i) {
         Vec<D> gr = Vec<D>::Zero(), gp = Vec<D>::Zero();
         Mat<D> gv = Mat<D>::Zero();
@@ -57,7 +59,7 @@ template <int D, class Kernel>
             const double hi = parts.h[i];
             const double* r = s.r.data();
             double* f = s.factor.data();
-            for (std::size_t k = 0; k < n; ++k) f[k] = Kernel::dw_dr(r[k], hi) / r[k];
+            for (std::size_t k = 0; k < n; ++k) f[k] = Kernel::dw_dr(r[k], hi) / r[k] * gradient_scale;
             for (std::size_t k = 0; k < n; ++k) {
                 const std::uint32_t j = s.j[k];
                 const Vec<D> gw = f[k] * s.dx[k];
@@ -75,13 +77,13 @@ template <int D, class Kernel>
 
 template <int D, class Kernel>
 void primitive_gradients(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb,
-                         PrimitiveGradients<D>& grad) {
+                         PrimitiveGradients<D>& grad, double gradient_scale = 1.0) {
     grad.rho.resize(parts.size());
     grad.p.resize(parts.size());
     grad.v.resize(parts.size());
     tbb::enumerable_thread_specific<GradientScratch<D>> scratch;
     parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
-        primitive_gradients_range<D, Kernel>(parts, box, nb, begin, end, scratch.local(), grad);
+        primitive_gradients_range<D, Kernel>(parts, box, nb, begin, end, scratch.local(), grad, gradient_scale);
     });
 }
 

@@ -76,7 +76,7 @@ inline void for_each_row(std::size_t n, Row&& row) {
 // prm by value: a load through a reference under the viscosity's branch might trap, so the
 // compiler would not turn that branch into a select.
 template <class Kernel>
-[[gnu::noinline, gnu::flatten, RSPH_VECTOR_CLONES]] void evaluate_sph_rows(PairBatch& B, const SphParams prm) {
+[[gnu::noinline, gnu::flatten, RSPH_VECTOR_CLONES]] void evaluate_sph_rows(PairBatch& B, const SphParams prm, const double gradient_scale) {
     const double* r = B.r.data();
     const double* vx = B.vx.data();
     const double *rho0 = B.rho[0].data(), *rho1 = B.rho[1].data(), *p0 = B.p[0].data(), *p1 = B.p[1].data();
@@ -86,7 +86,7 @@ template <class Kernel>
         const SphSide sa{rho1[k], p1[k], c1[k], h1[k]};
         const SphSide sb{rho0[k], p0[k], c0[k], h0[k]};
         const double pi = monaghan_viscosity(sa, sb, vx[k], r[k] * r[k], prm);
-        const double w = Kernel::dw_dr(r[k], 0.5 * (sa.h + sb.h));
+        const double w = Kernel::dw_dr(r[k], 0.5 * (sa.h + sb.h)) * gradient_scale;
         visc[k] = pi;
         dw[k] = w;
         coef[k] = sph_pair_coefficient(sa, sb, pi, w);
@@ -148,7 +148,7 @@ void evaluate_riemann_rows(PairBatch& B, const SchemeConfig& cfg, double dt, dou
 template <class Kernel>
 void evaluate_pair_batch(PairBatch& B, const SchemeConfig& cfg, double dt, double eps) {
     if (cfg.kind == SchemeKind::sph) {
-        detail::evaluate_sph_rows<Kernel>(B, cfg.sph);
+        detail::evaluate_sph_rows<Kernel>(B, cfg.sph, cfg.gradient_scale);
     } else if (cfg.solver == riemann::SolverKind::hllc) {
         detail::evaluate_riemann_rows<Kernel, true>(B, cfg, dt, eps);
     } else {

@@ -58,9 +58,9 @@ void compute_wave_inputs(const Particles<D>& parts, double gamma, std::vector<ri
 }
 
 template <int D, class Kernel>
-void compute_kernel_terms(const Particles<D>& parts, std::vector<KernelTerm>& terms) {
+void compute_kernel_terms(const Particles<D>& parts, std::vector<KernelTerm>& terms, double gradient_scale) {
     terms.resize(parts.size());
-    parallel_for(parts.size(), [&](std::size_t i) { terms[i] = particle_kernel_term<D, Kernel>(parts, i); });
+    parallel_for(parts.size(), [&](std::size_t i) { terms[i] = particle_kernel_term<D, Kernel>(parts, i, gradient_scale); });
 }
 
 // The interaction of the pair (b = left, a = right), one pair at a time: the stage itself
@@ -81,7 +81,7 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfi
         const SphSide sa{parts.rho[a], parts.p[a], parts.c[a], parts.h[a]};
         const SphSide sb{parts.rho[b], parts.p[b], parts.c[b], parts.h[b]};
         out.viscosity = monaghan_viscosity(sa, sb, vx, r * r, cfg.sph);
-        out.dw = Kernel::dw_dr(r, 0.5 * (sa.h + sb.h));
+        out.dw = Kernel::dw_dr(r, 0.5 * (sa.h + sb.h)) * cfg.gradient_scale;
         out.coef = sph_pair_coefficient(sa, sb, out.viscosity, out.dw);
         out.ustar = 0.0;
         return out;
@@ -103,8 +103,9 @@ PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfi
     }
     // eq. (23): p* [grad W(h_a)/rho_a^2 + grad W(h_b)/rho_b^2]
     const double g = terms ? Kernel::dw_dr(r, terms[a].inv_h, terms[a].k) + Kernel::dw_dr(r, terms[b].inv_h, terms[b].k)
-                           : Kernel::dw_dr(r, parts.h[a]) / (parts.rho[a] * parts.rho[a]) +
-                                 Kernel::dw_dr(r, parts.h[b]) / (parts.rho[b] * parts.rho[b]);
+                           : (Kernel::dw_dr(r, parts.h[a]) / (parts.rho[a] * parts.rho[a]) +
+                              Kernel::dw_dr(r, parts.h[b]) / (parts.rho[b] * parts.rho[b])) *
+                                 cfg.gradient_scale;
     out.coef = s.p * g;
     out.ustar = s.u;
     out.viscosity = 0.0;

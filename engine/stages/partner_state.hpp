@@ -36,12 +36,12 @@ riemann::WaveInputs particle_wave_inputs(const Particles<D>& parts, std::size_t 
 // (Kernel::dw_dr with precomputed factors), so the pair loop does no divisions for it.
 struct KernelTerm {
     double inv_h;
-    double k;  // Kernel::grad_factor(h) / rho^2
+    double k;  // gradient_scale * Kernel::grad_factor(h) / rho^2
 };
 
 template <int D, class Kernel>
-KernelTerm particle_kernel_term(const Particles<D>& parts, std::size_t i) {
-    return {1.0 / parts.h[i], Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i])};
+KernelTerm particle_kernel_term(const Particles<D>& parts, std::size_t i, double gradient_scale) {
+    return {1.0 / parts.h[i], gradient_scale * Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i])};
 }
 
 template <int D>
@@ -83,7 +83,7 @@ void pack_partner_states(const Particles<D>& parts, const SchemeConfig& cfg, std
         q.c = parts.c[i];
         q.rho = parts.rho[i];
         q.p = parts.p[i];
-        const KernelTerm kt = sph ? KernelTerm{0.0, 0.0} : particle_kernel_term<D, Kernel>(parts, i);
+        const KernelTerm kt = sph ? KernelTerm{0.0, 0.0} : particle_kernel_term<D, Kernel>(parts, i, cfg.gradient_scale);
         q.inv_h = kt.inv_h;
         q.k = kt.k;
         const riemann::WaveInputs wi = waves ? particle_wave_inputs(parts, i, cfg.gamma) : riemann::WaveInputs{0.0, 0.0, 0.0};

@@ -97,6 +97,9 @@ def main():
             errors.append(f"{row[0]}: README L1 {row[1:-1]}, measured {l1}")
         if row[-1] != orders:
             errors.append(f"{row[0]}: README orders {row[-1]}, measured {orders}")
+    rsph_orders = [float(r["order_rho"]) for r in measured.get("rsph", [])[1:4]]
+    if len(rsph_orders) < 3 or min(rsph_orders) < 1.0:  # the target: order >= 1 to m = 0.00075
+        errors.append(f"RSPH's orders to m = 0.00075 {rsph_orders}: not all >= 1")
     check_regions(tables[1], sys.argv[3:], errors)
     check_fan(sys.argv[1], sys.argv[-1], errors)
     for e in errors:

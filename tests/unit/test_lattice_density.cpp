@@ -1,11 +1,13 @@
-// The kernel's lattice density ratio (kernels/lattice_density.hpp): it is what the density stage
-// sums on periodic lattices in 1D and 3D, it agrees with the Poisson-summation value of the
-// Gaussian's aliasing, and a shock tube laid out with it starts at the case's densities.
+// The kernel's lattice density and gradient ratios (kernels/lattice_density.hpp): they are what the
+// density and gradient stages give on periodic lattices in 1D and 3D, they agree with the
+// Poisson-summation values of the Gaussian's aliasing, a shock tube laid out with the first starts
+// at the case's densities, and the second makes the gradient of a linear field exact.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <type_traits>
 
 #include "cases/lattice_box.hpp"
 #include "cases/shock_tube.hpp"
@@ -17,6 +19,7 @@
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
 #include "stages/density.hpp"
+#include "stages/gradients.hpp"
 
 using namespace rsph;
 
@@ -116,4 +119,46 @@ TEST_CASE("lattice density: a matched shock tube starts at the case's densities,
             CHECK(worst_right == doctest::Approx(6.86e-4).epsilon(0.01));
         }
     }
+}
+
+TEST_CASE("lattice density: the gradient ratio is the SPH gradient of a linear field; calibrated, it is exact") {
+    // GSPH order 2's gradient stage on an unjittered periodic lattice with p = 1 + 0.01 x in the
+    // middle (the wrap breaks linearity only within the support of the ends).
+    auto slope = [](auto dim, double hf, double scale) {
+        constexpr int D = decltype(dim)::value;
+        StepContext<D> ctx;
+        ctx.density.h_factor = hf;
+        LatticeBox b;
+        b.n = D == 1 ? 64 : 14;
+        b.jitter = 0.0;
+        b.vjitter = 0.0;
+        make_lattice_box<D>(b, ctx);
+        ctx.stage_neighbours();
+        ctx.stage_density();
+        for (std::size_t i = 0; i < ctx.parts.size(); ++i) ctx.parts.p[i] = 1.0 + 0.01 * ctx.parts.x[i][0];
+        PrimitiveGradients<D> grad;
+        primitive_gradients<D, GaussianKernel<D>>(ctx.parts, ctx.box, ctx.candidates, grad, scale);
+        double worst = 0.0;  // the particle closest to the centre of the box
+        for (std::size_t i = 0; i < ctx.parts.size(); ++i) {
+            bool centre = true;
+            for (int k = 0; k < D; ++k) centre = centre && std::abs(ctx.parts.x[i][k] - 0.5 * b.n) < 1.0;
+            if (centre) worst = grad.p[i][0] / 0.01;
+        }
+        return worst;
+    };
+    for (const double hf : {0.9, 1.1}) {
+        CAPTURE(hf);
+        const auto r1 = lattice_density_ratio<GaussianKernel<1>>(hf);
+        CHECK(slope(std::integral_constant<int, 1>{}, hf, 1.0) == doctest::Approx(r1.gradient).epsilon(1e-10));
+        CHECK(slope(std::integral_constant<int, 1>{}, hf, 1.0 / r1.gradient) == doctest::Approx(1.0).epsilon(1e-10));
+        const auto r3 = lattice_density_ratio<GaussianKernel<3>>(hf);
+        CHECK(slope(std::integral_constant<int, 3>{}, hf, 1.0) == doctest::Approx(r3.gradient).epsilon(1e-10));
+        CHECK(slope(std::integral_constant<int, 3>{}, hf, 1.0 / r3.gradient) == doctest::Approx(1.0).epsilon(1e-10));
+    }
+    // Poisson summation: the aliasing of x W'(x) is that of W times 1 - 2 pi^2 s^2, s = h/dx
+    const auto r = lattice_density_ratio<GaussianKernel<1>>(0.9);
+    const double pi = std::numbers::pi, s = r.h_over_dx;
+    const double alias = 2.0 * (1.0 - 2.0 * pi * pi * s * s) * std::exp(-pi * pi * s * s);
+    CHECK(r.gradient * r.ratio - 1.0 == doctest::Approx(alias).epsilon(0.02));  // the cut at 3h: the rest
+    CHECK(r.gradient == doctest::Approx(0.98872).epsilon(1e-5));
 }

@@ -92,7 +92,7 @@ void check_dimension() {
             std::vector<riemann::WaveInputs> wave_inputs;
             std::vector<KernelTerm> kernel_terms;
             compute_wave_inputs(parts, var.cfg.gamma, wave_inputs);
-            compute_kernel_terms<D, GaussianKernel<D>>(parts, kernel_terms);
+            compute_kernel_terms<D, GaussianKernel<D>>(parts, kernel_terms, 1.0);
             const riemann::WaveInputs* waves = pair_states_are_particle_states(var.cfg) ? wave_inputs.data() : nullptr;
             const KernelTerm* terms = var.cfg.kind == SchemeKind::sph ? nullptr : kernel_terms.data();
             PairBatch batch;

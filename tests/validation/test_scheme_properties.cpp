@@ -257,7 +257,7 @@ TEST_CASE("Test 1: RSPH resolves the shock more sharply than GSPH order 1 and SP
     CHECK(w_rsph < w_gsph);
     CHECK(w_rsph < w_sph);
     CHECK(c_rsph < 0.5 * c_sph);
-    CHECK(c_rsph < 0.02);  // measured 0.017; GSPH order 1: 0.012 (README)
+    CHECK(c_rsph < 0.02);  // measured 0.018; GSPH order 1: 0.013 (README)
     // ... and the README states these numbers as measured here
     using rsph::test::decimals;
     const std::string widths = "shock 10-90 % density rise: RSPH " + decimals(1, w_rsph) + " pre-shock spacings, GSPH order 1 " +
