@@ -3,7 +3,7 @@
 // output. Case schemas add their own keys after these.
 #include "core/eos.hpp"
 #include "io/params.hpp"
-#include "kernels/lattice_density.hpp"
+#include "kernels/lattice_ratios.hpp"
 #include "schemes/scheme_config.hpp"
 #include "stages/density.hpp"
 
@@ -21,7 +21,7 @@ void configure_step(Context& ctx, const io::Params& p) {
     ctx.eos = IdealGas{ctx.scheme.gamma};
     ctx.cfl = p.real("cfl");
     if (p.string("kernel_gradient") == "calibrated")
-        ctx.scheme.gradient_scale = 1.0 / lattice_density_ratio<typename Context::kernel>(ctx.density.h_factor).gradient;
+        ctx.scheme.gradient_scale = 1.0 / lattice_ratios<typename Context::kernel>(ctx.density.h_factor).gradient;
 }
 
 }  // namespace rsph

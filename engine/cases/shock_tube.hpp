@@ -23,7 +23,7 @@ struct ShockTubeSetup {
     double h_factor = 0.9;
     TubeBoundary boundary = TubeBoundary::far_field;
     // Lattice spacing = spacing_factor * mass / rho. With `match_density` (the default) the run
-    // sets it to the kernel's lattice density ratio (kernels/lattice_density.hpp), so that the
+    // sets it to the kernel's lattice density ratio (kernels/lattice_ratios.hpp), so that the
     // density sum starts at left.rho and right.rho instead of above them by the lattice bias.
     bool match_density = true;
     double spacing_factor = 1.0;

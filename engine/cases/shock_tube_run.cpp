@@ -8,7 +8,7 @@
 #include "cases/scheme_keys.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "driver/restart.hpp"
-#include "kernels/lattice_density.hpp"
+#include "kernels/lattice_ratios.hpp"
 #include "driver/run_loop.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_snapshot.hpp"
@@ -48,7 +48,7 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     configure_step(ctx, params);
     ctx.reuse_neighbours = opt.reuse_neighbours;
     if (res.setup.match_density)
-        res.setup.spacing_factor = lattice_density_ratio<Context::kernel>(res.setup.h_factor).ratio;
+        res.setup.spacing_factor = lattice_ratios<Context::kernel>(res.setup.h_factor).ratio;
     ctx.parts = make_shock_tube(res.setup, Context::kernel::support_factor, ctx.box);
 
     res.start = conserved_totals(ctx.parts);

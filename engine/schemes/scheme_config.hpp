@@ -71,7 +71,7 @@ struct SchemeConfig {
     RsphParams rsph;
     // Every kernel gradient of the pair forces (and of GSPH order 2's slopes) is multiplied by
     // this: 1 for `kernel_gradient: plain`, the inverse of the kernel's lattice gradient ratio for
-    // `calibrated` (kernels/lattice_density.hpp), so that the discrete gradient of a linear field
+    // `calibrated` (kernels/lattice_ratios.hpp), so that the discrete gradient of a linear field
     // on a uniform lattice is exact.
     double gradient_scale = 1.0;
 };

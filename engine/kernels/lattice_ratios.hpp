@@ -17,21 +17,22 @@
 // divides every kernel gradient by it (schemes/scheme_config.hpp), a constant factor for the
 // whole run, so momentum and energy stay conserved to round-off.
 //
-// lattice_density_ratio() gives both for a cubic lattice of unit spacing, with h from the same
+// lattice_ratios() gives both for a cubic lattice of unit spacing, with h from the same
 // relation as the density stage, h = h_factor (m / rho)^(1/d). A lattice whose spacing is
-// stretched by ratio^(1/d) sums to the target density.
+// stretched by ratio^(1/d) sums to the target density (the shock tube's `match_density`; the free
+// jet keeps its lattice and sets e from the summed density instead, cases/free_jet_run.cpp).
 #include <cmath>
 
 namespace rsph {
 
-struct LatticeDensity {
+struct LatticeRatios {
     double ratio;      // density sum * dx^d / m
     double h_over_dx;  // the consistent h, in lattice spacings
     double gradient;   // SPH gradient of a linear field / its slope (rho from the sum)
 };
 
 template <class Kernel>
-LatticeDensity lattice_density_ratio(double h_factor) {
+LatticeRatios lattice_ratios(double h_factor) {
     constexpr int D = Kernel::dimension;
     // f(x_k, r_k) summed over the lattice points k in [-n, n]^D, x_k the first coordinate, r_k = |k|
     auto lattice_sum = [](double h, auto&& f) {

@@ -1,4 +1,4 @@
-// The kernel's lattice density and gradient ratios (kernels/lattice_density.hpp): they are what the
+// The kernel's lattice density and gradient ratios (kernels/lattice_ratios.hpp): they are what the
 // density and gradient stages give on periodic lattices in 1D and 3D, they agree with the
 // Poisson-summation values of the Gaussian's aliasing, a shock tube laid out with the first starts
 // at the case's densities, and the second makes the gradient of a linear field exact.
@@ -15,7 +15,7 @@
 #include "core/eos.hpp"
 #include "core/particles.hpp"
 #include "kernels/gaussian.hpp"
-#include "kernels/lattice_density.hpp"
+#include "kernels/lattice_ratios.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
 #include "stages/density.hpp"
@@ -58,13 +58,13 @@ double summed_ratio(int cells, double h_factor) {
 TEST_CASE("lattice density: the ratio is the density stage's sum on periodic lattices") {
     for (const double hf : {0.8, 0.9, 1.0, 1.1, 1.3}) {
         CAPTURE(hf);
-        const auto r = lattice_density_ratio<GaussianKernel<1>>(hf);
+        const auto r = lattice_ratios<GaussianKernel<1>>(hf);
         CHECK(std::abs(summed_ratio<1>(64, hf) / r.ratio - 1.0) < 1e-9);
         if (hf != 1.0) CHECK(r.h_over_dx == doctest::Approx(hf / r.ratio).epsilon(1e-13));
     }
     for (const double hf : {0.9, 1.2}) {
         CAPTURE(hf);
-        const auto r = lattice_density_ratio<GaussianKernel<3>>(hf);
+        const auto r = lattice_ratios<GaussianKernel<3>>(hf);
         CHECK(std::abs(summed_ratio<3>(12, hf) / r.ratio - 1.0) < 1e-9);
     }
 }
@@ -75,7 +75,7 @@ TEST_CASE("lattice density: the 1D bias is the Gaussian's aliasing, 2 exp(-pi^2 
     const double pi = std::numbers::pi;
     for (const double hf : {0.7, 0.8, 0.9, 1.0, 1.2}) {
         CAPTURE(hf);
-        const auto r = lattice_density_ratio<GaussianKernel<1>>(hf);
+        const auto r = lattice_ratios<GaussianKernel<1>>(hf);
         const double s = r.h_over_dx;
         double alias = 0.0, cut = 0.0;
         for (int n = 1; n <= 4; ++n) alias += 2.0 * std::exp(-pi * pi * n * n * s * s);
@@ -83,8 +83,8 @@ TEST_CASE("lattice density: the 1D bias is the Gaussian's aliasing, 2 exp(-pi^2 
             if (k > 3.0 * s) cut += 2.0 * std::exp(-k * k / (s * s)) / (s * std::sqrt(pi));
         CHECK(r.ratio == doctest::Approx((1.0 + alias - cut) / std::erf(3.0)).epsilon(1e-12));
     }
-    CHECK(lattice_density_ratio<GaussianKernel<1>>(0.9).ratio - 1.0 == doctest::Approx(6.86e-4).epsilon(0.01));
-    CHECK(std::abs(lattice_density_ratio<GaussianKernel<1>>(1.1).ratio - 1.0) < 5e-5);
+    CHECK(lattice_ratios<GaussianKernel<1>>(0.9).ratio - 1.0 == doctest::Approx(6.86e-4).epsilon(0.01));
+    CHECK(std::abs(lattice_ratios<GaussianKernel<1>>(1.1).ratio - 1.0) < 5e-5);
 }
 
 TEST_CASE("lattice density: a matched shock tube starts at the case's densities, a plain one above them") {
@@ -97,7 +97,7 @@ TEST_CASE("lattice density: a matched shock tube starts at the case's densities,
         s.right = {0.25, 0.0, 0.1795};
         s.mass = 0.003;
         s.h_factor = 0.9;
-        s.spacing_factor = matched ? lattice_density_ratio<GaussianKernel<1>>(s.h_factor).ratio : 1.0;
+        s.spacing_factor = matched ? lattice_ratios<GaussianKernel<1>>(s.h_factor).ratio : 1.0;
         Box<1> box;
         Particles<1> p = make_shock_tube(s, GaussianKernel<1>::support_factor, box);
         DensityParams prm;
@@ -148,15 +148,15 @@ TEST_CASE("lattice density: the gradient ratio is the SPH gradient of a linear f
     };
     for (const double hf : {0.9, 1.1}) {
         CAPTURE(hf);
-        const auto r1 = lattice_density_ratio<GaussianKernel<1>>(hf);
+        const auto r1 = lattice_ratios<GaussianKernel<1>>(hf);
         CHECK(slope(std::integral_constant<int, 1>{}, hf, 1.0) == doctest::Approx(r1.gradient).epsilon(1e-10));
         CHECK(slope(std::integral_constant<int, 1>{}, hf, 1.0 / r1.gradient) == doctest::Approx(1.0).epsilon(1e-10));
-        const auto r3 = lattice_density_ratio<GaussianKernel<3>>(hf);
+        const auto r3 = lattice_ratios<GaussianKernel<3>>(hf);
         CHECK(slope(std::integral_constant<int, 3>{}, hf, 1.0) == doctest::Approx(r3.gradient).epsilon(1e-10));
         CHECK(slope(std::integral_constant<int, 3>{}, hf, 1.0 / r3.gradient) == doctest::Approx(1.0).epsilon(1e-10));
     }
     // Poisson summation: the aliasing of x W'(x) is that of W times 1 - 2 pi^2 s^2, s = h/dx
-    const auto r = lattice_density_ratio<GaussianKernel<1>>(0.9);
+    const auto r = lattice_ratios<GaussianKernel<1>>(0.9);
     const double pi = std::numbers::pi, s = r.h_over_dx;
     const double alias = 2.0 * (1.0 - 2.0 * pi * pi * s * s) * std::exp(-pi * pi * s * s);
     CHECK(r.gradient * r.ratio - 1.0 == doctest::Approx(alias).epsilon(0.02));  // the cut at 3h: the rest
