@@ -80,15 +80,23 @@ class Exact:
         return np.where(xi < self.us, sl(xi), sr(xi)), sorted(el + [self.us] + er)
 
 
-def analyse(d):
+def read_run(d):
+    """summary.json, and of the final snapshot t, x - x_interface, rho, v and p."""
     with open(os.path.join(d, "summary.json")) as f:
         summary = json.load(f)
-    prm = summary["parameters"]
     snap = sorted(glob.glob(os.path.join(d, "snapshot_*.h5")))[-1]
     with h5py.File(snap, "r") as f:
         t = float(f["Header"].attrs["Time"])
-        x = f["PartType0/Coordinates"][:, 0] - prm["x_interface"]
+        x = f["PartType0/Coordinates"][:, 0] - summary["parameters"]["x_interface"]
         rho = f["PartType0/Densities"][:]
+        v = f["PartType0/Velocities"][:, 0]
+        p = f["PartType0/Pressures"][:]
+    return summary, t, x, rho, v, p
+
+
+def analyse(d):
+    summary, t, x, rho, _, _ = read_run(d)
+    prm = summary["parameters"]
     ex = Exact((prm["left.rho"], prm["left.v"], prm["left.p"]),
                (prm["right.rho"], prm["right.v"], prm["right.p"]), prm["gamma"])
     ref, edges = ex.density(x, t)
@@ -113,15 +121,8 @@ def analyse(d):
 def fan_bias(d):
     """(mean rho - rho_exact, mean v - v_exact, mean |entropy / entropy_L - 1|, mean |rho - rho_exact|)
     over the particles inside the left rarefaction fan, outside the head and tail windows."""
-    with open(os.path.join(d, "summary.json")) as f:
-        prm = json.load(f)["parameters"]
-    snap = sorted(glob.glob(os.path.join(d, "snapshot_*.h5")))[-1]
-    with h5py.File(snap, "r") as f:
-        t = float(f["Header"].attrs["Time"])
-        x = f["PartType0/Coordinates"][:, 0] - prm["x_interface"]
-        rho = f["PartType0/Densities"][:]
-        v = f["PartType0/Velocities"][:, 0]
-        p = f["PartType0/Pressures"][:]
+    summary, t, x, rho, v, p = read_run(d)
+    prm = summary["parameters"]
     L = (prm["left.rho"], prm["left.v"], prm["left.p"])
     g = prm["gamma"]
     ex = Exact(L, (prm["right.rho"], prm["right.v"], prm["right.p"]), g)
