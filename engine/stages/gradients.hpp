@@ -77,7 +77,7 @@ template <int D, class Kernel>
 
 template <int D, class Kernel>
 void primitive_gradients(const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb,
-                         PrimitiveGradients<D>& grad, double gradient_scale = 1.0) {
+                         PrimitiveGradients<D>& grad, double gradient_scale) {
     grad.rho.resize(parts.size());
     grad.p.resize(parts.size());
     grad.v.resize(parts.size());
