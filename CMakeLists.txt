@@ -28,6 +28,18 @@ target_compile_options(rsph_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(engine)
 
+# cmake --install build --prefix P: P/bin/rsph and rsph-paraview, the Python helpers (rsph_yt,
+# rsph_paraview) in P/${RSPH_PYTHON_DIR}, the case files and their scripts in P/share/rsph/cases.
+# Debian's python3 reads lib/python3/dist-packages under /usr only: under any other prefix set
+# PYTHONPATH=P/lib/python3/dist-packages.
+set(RSPH_PYTHON_DIR lib/python3/dist-packages CACHE STRING "Where the Python helpers go, under the prefix")
+install(TARGETS rsph RUNTIME DESTINATION bin)
+install(PROGRAMS python/rsph_paraview.py DESTINATION bin RENAME rsph-paraview)
+install(FILES python/rsph_yt.py python/rsph_paraview.py DESTINATION ${RSPH_PYTHON_DIR})
+install(DIRECTORY cases/ DESTINATION share/rsph/cases USE_SOURCE_PERMISSIONS
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.py" PATTERN "*.sh"
+        PATTERN "figures" EXCLUDE PATTERN "results" EXCLUDE PATTERN "__pycache__" EXCLUDE)
+
 if(RSPH_BUILD_TESTS)
   enable_testing()
   find_package(doctest REQUIRED)

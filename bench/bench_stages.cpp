@@ -61,7 +61,7 @@ void BM_neighbour_query(benchmark::State& st) {  // tree build + candidate query
 // The neighbour stage while particles are appended (an inlet, outlets): each iteration appends
 // range(2) particles at random places of the still box, then runs the neighbour stage, which
 // extends the kept lists in place (range(3) = 1; a rebuild once the appended ones exceed 5 %) or
-// rebuilds every list (range(3) = 0, what every append cost before commit 5bc84a2). items = stages.
+// rebuilds every list (range(3) = 0, the cost of an append without in-place extension). items = stages.
 void BM_neighbours_appending(benchmark::State& st) {
     auto ctx = box_3d(st);
     ctx.sort_interval = 0;  // isolate the appends (the jet sorts every 16 steps)

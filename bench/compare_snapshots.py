@@ -10,7 +10,7 @@ import sys
 import h5py
 import numpy as np
 
-# summary.json keys that are results; the rest (wall time, threads, rates) describe the sitting.
+# summary.json keys that are results; the rest (wall time, threads, rates) describe the invocation.
 RESULT_KEYS = ("status", "time", "steps", "l1", "conserved", "particles", "jet_front", "neighbour_rebuilds")
 
 

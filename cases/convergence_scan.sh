@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # RSPH's observed convergence order on Test 1 (m = 0.006 ... 0.00075, four levels) over a grid of
 # the settings that move it: h_factor, cfl, rsph.sample_range and the Riemann solver. It backs the
-# README's statements on which settings bring all three orders to 1 (see Convergence).
+# statements of docs/validation/shock_tubes.md on which settings bring all three orders to 1.
 # Prints one line per setting: L1(rho) at m = 0.003, the three level-to-level orders and the
 # least-squares slope over the four levels.
 # Usage: cases/convergence_scan.sh [OUT_DIR]     (about 1 minute on 2 cores)
 # RSPH_SCAN_WIDE=1 scans a wider grid (h_factor 0.8-1.2, cfl 0.15-0.3, sample_range 0.4-1.0: 224
-# settings) over five levels (to m = 0.000375), one thread each: about 17 minutes here.
+# settings) over five levels (to m = 0.000375), one thread each: 17-21 minutes on 2 cores.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tests/setup.sh"

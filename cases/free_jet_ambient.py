@@ -16,8 +16,11 @@ import glob
 import os
 import sys
 
-import h5py
-import numpy as np
+try:  # to read snapshots; a record's ambient.csv (read_csv, markdown) needs neither
+    import h5py
+    import numpy as np
+except ImportError:
+    h5py = np = None
 
 FIELDS = ["time", "fluid", "jet", "far_p_kpa", "far_p_sd_kpa", "far_median_speed",
           "side_un_median", "side_un_p5", "side_un_p95", "side_p_kpa"]
@@ -75,13 +78,21 @@ def read_csv(path):
         return [{k: (int(v) if k in ("fluid", "jet") else float(v)) for k, v in r.items()} for r in csv.DictReader(f)]
 
 
+def cells(r):
+    """A row's numbers as the tables print them: far p and sd, median speed, side-face u_n."""
+    return {"far_p": f"{r['far_p_kpa']:.2f}", "far_p_sd": f"{r['far_p_sd_kpa']:.2f}",
+            "speed": f"{r['far_median_speed']:.1f}",
+            "side_un": f"{r['side_un_median']:+.1f} ({r['side_un_p5']:+.0f}, {r['side_un_p95']:+.0f})",
+            "side_p": f"{r['side_p_kpa']:.1f}"}
+
+
 def markdown(rows):
     lines = ["| t [s] | fluid | jet | far ambient p [kPa] | sd [kPa] | median speed [m/s] | "
              "side faces u_n median (5 %, 95 %) [m/s] | p [kPa] |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['time']:g} | {r['fluid']} | {r['jet']} | {r['far_p_kpa']:.2f} | {r['far_p_sd_kpa']:.2f} | "
-                     f"{r['far_median_speed']:.1f} | {r['side_un_median']:+.1f} ({r['side_un_p5']:+.0f}, "
-                     f"{r['side_un_p95']:+.0f}) | {r['side_p_kpa']:.1f} |")
+        c = cells(r)
+        lines.append(f"| {r['time']:g} | {r['fluid']} | {r['jet']} | {c['far_p']} | {c['far_p_sd']} | "
+                     f"{c['speed']} | {c['side_un']} | {c['side_p']} |")
     return "\n".join(lines)
 
 

@@ -6,15 +6,18 @@
 #   (default: cases/free_jet_small.yaml into out/free_jet_comparison; the paper's times 1.5 s and
 #    3.0 s need cases/free_jet.yaml)
 # Resumable: a run whose summary.json says it reached t_end is kept; one that left a checkpoint
-# (killed, or the session ended) is continued from it with --restart, bitwise as if it had never
+# (killed, or its machine went away) is continued from it with --restart, bitwise as if it had never
 # stopped. RSPH_COMPARISON_ONLY="rsph gsph" limits the runs (the plot then waits for all five).
 # RSPH_COMPARISON_STAGES="1.5 3" takes every run to 1.5 s before any goes on to 3 s, so that the
 # first comparison time is complete hours earlier (a run continued from its checkpoint is bitwise
 # the straight one). RSPH_BINARY runs another build (a run continues bitwise only on its own).
 # RSPH_COMPARISON_RECORD=DIR records every run that reaches t_end in DIR/<run>
 # (cases/free_jet_record.py: its summary, front table and slabs, a few hundred kB), skips the runs
-# DIR already holds and plots from DIR, so that a comparison longer than a sitting can be
+# DIR already holds and plots from DIR, so that a comparison longer than a work folder lives can be
 # assembled in git run by run (cases/results/free_jet for cases/free_jet.yaml).
+# RSPH_COMPARISON_FRONTS=DIR copies, once all five runs are complete, each run's jet_front.csv and
+# summary.json to DIR/<run>/: the record of the jet-front table alone (cases/results/free_jet_small
+# for cases/free_jet_small.yaml, which cases/doc_blocks.py renders).
 # Each run appends its progress lines to OUT_DIR.<run>.log (`tail -f` it to follow a long run);
 # cases/free_jet_status.py OUT_DIR tells where each stands.
 set -euo pipefail
@@ -82,3 +85,10 @@ echo "wall time: $(( $(date +%s) - start )) s (this invocation)"
 done_in="${rec:-$out}"
 for v in "${order[@]}"; do finished "$done_in/$v" || { echo "not all runs are complete in $done_in: no table yet"; exit 0; }; done
 /usr/bin/python3 "$root/cases/plot_free_jet.py" "$done_in" "${order[@]}"
+if [ -n "${RSPH_COMPARISON_FRONTS:-}" ]; then
+  for v in "${order[@]}"; do
+    mkdir -p "$RSPH_COMPARISON_FRONTS/$v"
+    cp "$done_in/$v/jet_front.csv" "$done_in/$v/summary.json" "$RSPH_COMPARISON_FRONTS/$v/"
+  done
+  echo "recorded the jet fronts in $RSPH_COMPARISON_FRONTS"
+fi

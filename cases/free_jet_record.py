@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Record a finished free-jet run in a few hundred kB, for a comparison assembled over sittings.
+"""Record a finished free-jet run in a few hundred kB, for a comparison assembled run by run.
 
 usage: free_jet_record.py RUN_DIR DEST_DIR
 Copies RUN_DIR's summary.json and jet_front.csv to DEST_DIR and writes, for every snapshot, the
@@ -7,8 +7,8 @@ slab the figures show (-9 m < y < 9 m) as DEST_DIR/slab_<time>.npz: x and z (flo
 (int8) of its fluid particles, and the ambient check of every snapshot as DEST_DIR/ambient.csv
 (free_jet_ambient.py, which prints it for a record). plot_free_jet.py reads a recorded run like a
 run folder.
-Why: the five default runs take about 8 hours on 2 cores, longer than one sitting, and a sitting
-may not find the previous one's run folders; a recorded run (with its build_id) survives in git.
+Why: the five default runs take about 12 hours on 2 cores, and a run folder may not outlive its
+machine; a recorded run (with its build_id) survives in git.
 Refuses a run that did not end with status ok at its t_end.
 """
 import json

@@ -1,6 +1,6 @@
 # A coarse free jet (Section 4.4) for tests and quick looks: 4 m spacing (the nozzle radius is two
-# spacings), a 64 m x 64 m x 192 m box, the first 0.4 s. The orderings of Figs. 12-13 (front shorter
-# for larger alpha; RSPH ahead of GSPH) show from t = 0.3 s on (README, "Free jet").
+# spacings), a 64 m x 64 m x 192 m box, the first 0.4 s. Both orderings of Figs. 12-13 (front shorter
+# for larger alpha; RSPH ahead of GSPH) hold at t = 0.4 s (docs/validation/free_jet.md).
 case: free_jet
 description: "Free jet, coarse preset"
 spacing: 4.0

@@ -3,7 +3,7 @@
 
 usage: free_jet_status.py OUT_DIR [T_END]   (T_END: default, the latest t_end of any run, the
                                              comparison's end even while it goes in stages)
-One line per run: done (steps, wall time summed over its sittings), stopped (a finished run or its
+One line per run: done (steps, wall time summed over its continuations), stopped (a finished run or its
 record that ended before T_END, e.g. at an earlier stage, with no checkpoint to go on from), in
 progress (time, step and wall time of its last checkpoint, and an ETA from its own pace so far),
 started (no checkpoint yet), or not started. Then the jet-front distances [m] the runs have

@@ -9,7 +9,6 @@ OUT_DIR/free_jet_slices.png: the slab -9 m < y < 9 m seen from the front at the 
 (Origin 1) red, ambient blue, the jet-front distance of that time as a dashed line; the view ends
 at 1.5 times the highest jet gas.
 """
-import csv
 import glob
 import io
 import json
@@ -23,21 +22,16 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from PIL import Image
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import jet_fronts  # noqa: E402
+
 out, runs = sys.argv[1], sys.argv[2:]
 if not runs:
     sys.exit(__doc__)
-fronts = {}
-for r in runs:
-    with open(os.path.join(out, r, "jet_front.csv")) as f:
-        fronts[r] = list(csv.DictReader(f))
-times = [row["time"] for row in fronts[runs[0]]][1:]
-print("| t [s] | " + " | ".join(runs) + " | momentum estimate |")
-print("|---" * (len(runs) + 2) + "|")
-for k, t in enumerate(times, start=1):
-    cells = [f"{float(fronts[r][k]['jet_front']):.1f}" for r in runs]
-    print(f"| {float(t):g} | " + " | ".join(cells) + f" | {float(fronts[runs[0]][k]['momentum_estimate']):.1f} |")
+fronts = jet_fronts.read(out, runs)
+print("\n".join(jet_fronts.markdown(fronts, runs)))
 
-for r in runs:  # where each run comes from: runs assembled over sittings may come from several builds
+for r in runs:  # where each run comes from: runs assembled one by one may come from several builds
     try:
         with open(os.path.join(out, r, "summary.json")) as f:
             s = json.load(f)

@@ -14,5 +14,5 @@ boundary: far_field
 scheme: rsph
 # RSPH samples a narrower range here too. With w = 0.6 the two particles at the centre are cooled
 # through the outer states of their far, receding neighbours until e < 0 (at t ~ 0.1 for cfl 0.2-0.25);
-# w = 0.3 is stable for cfl 0.2-0.3 (measured, README "Sample range").
+# w = 0.3 is stable for cfl 0.2-0.3 (measured: docs/design.md, "Sample range").
 rsph.sample_range: 0.3

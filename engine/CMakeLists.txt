@@ -40,4 +40,5 @@ endif()
 
 add_executable(rsph app/main.cpp app/bench_command.cpp)
 target_link_libraries(rsph PRIVATE rsph_engine CLI11::CLI11 rsph_warnings)
+target_compile_definitions(rsph PRIVATE RSPH_VERSION="${PROJECT_VERSION}")
 set_target_properties(rsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -4,7 +4,7 @@ add_executable(rsph_unit_tests unit/main.cpp ${RSPH_UNIT_TESTS})
 target_link_libraries(rsph_unit_tests PRIVATE rsph_engine doctest::doctest rsph_warnings)
 target_compile_definitions(rsph_unit_tests PRIVATE RSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME unit COMMAND rsph_unit_tests)
-target_compile_definitions(rsph_unit_tests PRIVATE RSPH_BINARY="$<TARGET_FILE:rsph>")
+target_compile_definitions(rsph_unit_tests PRIVATE RSPH_BINARY="$<TARGET_FILE:rsph>" RSPH_VERSION_STRING="${PROJECT_VERSION}")
 add_dependencies(rsph_unit_tests rsph)
 
 file(GLOB RSPH_VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_*.cpp)
@@ -13,9 +13,10 @@ target_link_libraries(rsph_validation_tests PRIVATE rsph_engine doctest::doctest
 target_compile_definitions(rsph_validation_tests PRIVATE RSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME validation COMMAND rsph_validation_tests)
 
-# The README's convergence tables state what the runs give: the command of cases/convergence.sh,
-# and RSPH's L1 split by waves (cases/error_regions.py) over runs at the same five masses. (The
-# Table 1 tables are checked by the validation test that runs those cases.)
+# The convergence records (cases/results/convergence.csv, error_regions.csv; made by
+# cases/convergence_results.py) state what the runs give: the command of cases/convergence.sh, and
+# RSPH's L1 split by waves (cases/error_regions.py) over runs at the same five masses. (The Table 1
+# record is checked by the validation test that runs those cases.)
 add_test(NAME convergence_run COMMAND rsph converge ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --mass 0.006
          --levels 5 --schemes rsph,sph,gsph,gsph-roe,gsph2 --set cfl=0.2 --set rsph.sample_range=0.7 --out ${CMAKE_CURRENT_BINARY_DIR}/convergence)
 set(RSPH_REGION_RUNS)
@@ -26,11 +27,16 @@ foreach(mass 0.006 0.003 0.0015 0.00075 0.000375)
   list(APPEND RSPH_REGION_RUNS ${CMAKE_CURRENT_BINARY_DIR}/convergence/m${mass})
 endforeach()
 set_tests_properties(convergence_run PROPERTIES FIXTURES_SETUP convergence)
-add_test(NAME readme_convergence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_convergence.py
-         ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_BINARY_DIR}/convergence/convergence.csv ${RSPH_REGION_RUNS})
-set_tests_properties(readme_convergence PROPERTIES FIXTURES_REQUIRED convergence)
-# The real clients open a run: yt's GADGET-HDF5 reader and ParaView's XDMF readers. Skipped
-# (exit 77) where python3-yt / paraview are not installed.
+add_test(NAME convergence_record COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_convergence_record.py
+         ${CMAKE_CURRENT_BINARY_DIR}/convergence/convergence.csv ${RSPH_REGION_RUNS})
+set_tests_properties(convergence_record PROPERTIES FIXTURES_REQUIRED convergence)
+# The generated tables of the Markdown files are what cases/doc_blocks.py renders from the records
+# (and `rsph keys --markdown`); the generator itself on a temporary file.
+add_test(NAME doc_blocks COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/doc_blocks.py --check --rsph $<TARGET_FILE:rsph>)
+add_test(NAME doc_blocks_self_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/doc_blocks.py --self-test)
+# The real clients open a Test 1 run and the small free jet's run (free_jet_cli_1_threads): yt
+# through python/rsph_yt.py, ParaView's pvpython by the paths the README documents (see the
+# foreach at the end).
 add_test(NAME client_run COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --quiet
          --out ${CMAKE_CURRENT_BINARY_DIR}/client_run --set output.interval=0.05)
 set_tests_properties(client_run PROPERTIES FIXTURES_SETUP client_run)
@@ -46,7 +52,7 @@ endforeach()
 add_test(NAME free_jet_cli_bitwise COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/compare_snapshots.py
          ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_1_threads ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_2_threads)
 set_tests_properties(free_jet_cli_bitwise PROPERTIES FIXTURES_REQUIRED "free_jet_cli_1;free_jet_cli_2")
-# A finished run recorded for a comparison assembled over sittings (cases/free_jet_record.py)
+# A finished run recorded for a comparison assembled run by run (cases/free_jet_record.py)
 # keeps every snapshot's slab and gives the same table; an unfinished one is refused.
 add_test(NAME free_jet_record COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_free_jet_record.py
          ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_1_threads)
@@ -55,8 +61,21 @@ set_tests_properties(free_jet_record PROPERTIES FIXTURES_REQUIRED free_jet_cli_1
 add_test(NAME error_regions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/error_regions.py --check
          ${CMAKE_CURRENT_BINARY_DIR}/client_run)
 set_tests_properties(error_regions PROPERTIES FIXTURES_REQUIRED client_run)
+# A missing client skips its test (exit 77) with the reason in a note that ctest prints after its
+# summary (ctest shows no output of a skipped test): CTestCustom.cmake clears the notes before
+# the tests and prints them after. RSPH_YT_PYTHON / RSPH_PVPYTHON pick other interpreters.
+set(RSPH_SKIP_NOTES ${PROJECT_BINARY_DIR}/Testing/skip_notes)
+string(CONFIGURE [=[
+set(CTEST_CUSTOM_PRE_TEST "\"@CMAKE_COMMAND@\" -E rm -rf \"@RSPH_SKIP_NOTES@\"")
+set(CTEST_CUSTOM_POST_TEST "\"@CMAKE_COMMAND@\" \"-DNOTES=@RSPH_SKIP_NOTES@\" -P \"@CMAKE_CURRENT_SOURCE_DIR@/clients/print_skip_notes.cmake\"")
+]=] RSPH_CTEST_CUSTOM @ONLY)
+file(WRITE ${PROJECT_BINARY_DIR}/CTestCustom.cmake "${RSPH_CTEST_CUSTOM}")
 foreach(client yt paraview)
   add_test(NAME client_${client} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/clients/check_${client}.py
-           ${CMAKE_CURRENT_BINARY_DIR}/client_run)
-  set_tests_properties(client_${client} PROPERTIES FIXTURES_REQUIRED client_run SKIP_RETURN_CODE 77)
+           ${CMAKE_CURRENT_BINARY_DIR}/client_run ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_1_threads)
+  set_tests_properties(client_${client} PROPERTIES FIXTURES_REQUIRED "client_run;free_jet_cli_1"
+                       SKIP_RETURN_CODE 77 ENVIRONMENT RSPH_SKIP_NOTE=${RSPH_SKIP_NOTES}/client_${client}.txt)
 endforeach()
+# cmake --install gives a tree whose rsph runs its own case files (tests/scripts/check_install_tree.sh).
+add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_install_tree.sh
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_tree)

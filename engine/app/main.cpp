@@ -1,4 +1,4 @@
-// rsph command line: `rsph run CASE.yaml`, `rsph converge CASE.yaml`.
+// rsph command line: `rsph run CASE.yaml`, `rsph converge CASE.yaml`, `rsph bench`, `rsph keys`.
 #include <malloc.h>
 
 #include <cmath>
@@ -18,6 +18,7 @@
 #include "cases/free_jet_run.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "cases/shock_tube_run.hpp"
+#include "io/build_id.hpp"
 #include "io/params.hpp"
 #include "io/run_output.hpp"
 
@@ -104,6 +105,11 @@ int converge_command(const fs::path& case_file, const std::vector<std::string>& 
         variants.push_back(*v);
     }
     const auto base = rsph::io::load_params(case_file, sets, schema_for);
+    // A level halves the particle mass and is scored against the exact Riemann solution: only the
+    // shock tube has both.
+    if (base.string("case") != "shock_tube")
+        throw ParamError(case_file.string() + ": key 'case': rsph converge supports case shock_tube only (this file is '" +
+                         base.string("case") + "')");
     if (mass0 <= 0.0) mass0 = base.real("mass");
     if (out.empty()) out = fs::path("out") / (case_file.stem().string() + "_convergence");
 
@@ -165,12 +171,15 @@ int main(int argc, char** argv) {
     // Arrays of 1 MiB and more straight from mmap, returned to the system when freed. glibc's
     // default threshold rises after each such free, up to 32 MiB, after which per-particle arrays
     // come from the heap and a re-sort or rebuild can leave freed ones resident beside the new
-    // ones: the peak memory then depends on the history of the heap (GSPH order 2 at 10^6:
-    // 1047-1055 B per particle without this, 919-921 with; bench/RESULTS.md).
+    // ones, so the peak memory would depend on the history of the heap (GSPH order 2 at 10^6:
+    // 1047-1055 B per particle with glibc's default, 919-921 with this; docs/performance.md).
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
     CLI::App app{"rsph: SPH, Godunov SPH and random-choice SPH (Cao, Patra & Pitman) for compressible gas dynamics"};
     app.require_subcommand(1);
     app.footer(keys_help());
+    app.set_version_flag("--version", [] {
+        return std::string("rsph ") + RSPH_VERSION + " (build " + rsph::io::build_id() + ")";
+    });
 
     fs::path case_file, out, restart;
     std::vector<std::string> sets;
@@ -216,7 +225,22 @@ int main(int argc, char** argv) {
     bench->add_option("--graph", bopt.graph, "task graph: stages (a barrier per stage) or blocks (dataflow over particle blocks)")
         ->check(CLI::IsMember({"stages", "blocks"}));
 
+    bool markdown = false;
+    auto* keys = app.add_subcommand("keys", "list every case-file key of every case with its default and allowed values");
+    bool shared_only = false;
+    keys->add_flag("--markdown", markdown, "as one Markdown table (docs/keys.md)");
+    keys->add_flag("--shared", shared_only, "with --markdown: only the keys every case has alike (the README's key table)");
+
     CLI11_PARSE(app, argc, argv);
+    if (*keys) {
+        if (markdown)
+            std::fputs(rsph::io::describe_schemas_markdown({&rsph::shock_tube_schema(), &rsph::free_jet_schema()}, shared_only)
+                           .c_str(),
+                       stdout);
+        else
+            std::fputs(keys_help().c_str() + 1, stdout);
+        return 0;
+    }
 
     const int nthreads = threads > 0 ? threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(nthreads));

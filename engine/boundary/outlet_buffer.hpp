@@ -9,12 +9,9 @@
 //   gravity what is extrapolated is rho / p_a(x), which a hydrostatic isothermal ambient holds
 //   constant. Why rho and not e: the pressure force between a particle and a ghost goes as
 //   p/rho^2 (SPH) or p* (1/rho_a^2 + 1/rho_b^2) (GSPH, RSPH), so a ghost pushes like gas at p_a
-//   only when its density is the gas's. Ghosts that took the gas's e (until commit 3f4b04a) were
-//   denser than gas that had expanded below p_a (rho = p_a / ((gamma - 1) e) > rho_gas) and
-//   pushed less than it: gas below p_a was drawn out and gas above p_a held in, the opposite of
-//   an outlet (a 2D channel of SPH gas at 0.9 p_a drained to 1 % of its mass by t = 200; on the
-//   small free-jet preset RSPH's ambient far from the jet fell to 90.3 kPa by 0.8 s, 100.0 kPa
-//   with these ghosts). Like any outlet that fixes the pressure, it reflects sound as an open
+//   only when its density is the gas's. Ghosts that took the gas's e instead would be denser than
+//   gas that has expanded below p_a (rho = p_a / ((gamma - 1) e) > rho_gas) and push less than it:
+//   gas below p_a would be drawn out and gas above p_a held in, the opposite of an outlet. Like any outlet that fixes the pressure, it reflects sound as an open
 //   pipe end does, with the opposite sign (test: 35-65 % of a pulse's amplitude comes back);
 // - motion: a ghost beyond one face moves along its normal with the normal part of its velocity
 //   (vhalf), so columns stay columns and move with the gas next to them: the gas is never squeezed
@@ -27,8 +24,8 @@
 //   the result does not depend on the thread count. Why the "unless": gas that crosses a face
 //   back and forth (out as a ghost, back in as fluid) would otherwise leave a new ghost at the
 //   same far point on every return; such ghosts coincide, move as one and enter as a clump of
-//   coincident gas that no pressure can part (the default free jet's GSPH run blew up that way
-//   at t = 2.71 s, with 15 particles within 3 cm at a side face).
+//   coincident gas that no pressure can part, and a clump of coincident particles makes the
+//   pair forces blow up.
 // Gas at rest stays at rest (the ghosts then hold the ambient state) and a uniform flow through
 // the box stays uniform (tests/validation/test_outlet.cpp).
 #include <algorithm>

@@ -4,7 +4,7 @@
 // x86-64-v3 (AVX2, four), chosen once at load time from the CPU (GCC target_clones, an ifunc).
 // Contraction stays off (-ffp-contract=off) and every vectorised operation is correctly rounded,
 // so both versions give bitwise the same numbers (bench/compare_builds.sh against a build with
-// RSPH_CLONES=OFF and against the native build, README "Performance").
+// RSPH_CLONES=OFF and against the native build, docs/performance.md).
 // With RSPH_NATIVE the whole build already targets the build machine: no clones. With
 // RSPH_CLONES=OFF (RSPH_NO_CLONES) only the portable version is built, so that a machine with
 // AVX2 can run and check the path that older CPUs take (bench/compare_builds.sh).

@@ -222,4 +222,55 @@ std::string describe_schema(const Schema& schema) {
     return os.str();
 }
 
+namespace {
+
+// The allowed values of a key as one readable phrase: its choices, or its bounds.
+std::string allowed(const KeySpec& k) {
+    if (!k.choices.empty()) return join(k.choices, ", ");
+    std::string a;
+    if (k.min) a += std::string(k.min_exclusive ? "> " : ">= ") + fmt(*k.min);
+    if (k.max) a += (a.empty() ? "" : ", ") + std::string(k.max_exclusive ? "< " : "<= ") + fmt(*k.max);
+    return a.empty() ? "any" : a;
+}
+
+std::string cell(std::string s) {
+    std::string out;
+    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+}
+
+}  // namespace
+
+std::string describe_schemas_markdown(const std::vector<const Schema*>& schemas, bool shared_only) {
+    // One row per key path, in the order the schemas list them; a key that every case shares with
+    // the same default, bounds and meaning is one row for all cases.
+    std::vector<std::string> order;
+    std::map<std::string, std::vector<std::pair<const Schema*, const KeySpec*>>> rows;
+    for (const Schema* s : schemas)
+        for (const auto& k : s->keys) {
+            if (!rows.count(k.path)) order.push_back(k.path);
+            rows[k.path].emplace_back(s, &k);
+        }
+    std::ostringstream os;
+    os << "| key | case | default | allowed | meaning |\n|---|---|---|---|---|\n";
+    for (const auto& path : order) {
+        const auto& r = rows[path];
+        bool shared = r.size() == schemas.size();
+        for (const auto& [s, k] : r)
+            shared = shared && k->default_value == r.front().second->default_value &&
+                     k->doc == r.front().second->doc && allowed(*k) == allowed(*r.front().second);
+        const auto row = [&](const std::string& cases, const KeySpec& k) {
+            const std::string def = k.default_value ? (k.default_value->empty() ? "\"\"" : *k.default_value) : "required";
+            os << "| `" << k.path << "` | " << cases << " | " << cell(def) << " | " << cell(allowed(k)) << " | "
+               << cell(k.doc) << " |\n";
+        };
+        if (shared) {
+            row("all", *r.front().second);
+        } else if (!shared_only) {
+            for (const auto& [s, k] : r) row(s->name, *k);
+        }
+    }
+    return os.str();
+}
+
 }  // namespace rsph::io

@@ -85,6 +85,9 @@ void apply_overrides(std::map<std::string, std::string>& raw, const std::vector<
 Params validate(const std::map<std::string, std::string>& raw, const Schema& schema, const std::string& source);
 std::string case_name(const std::map<std::string, std::string>& raw, const std::string& source);
 std::string describe_schema(const Schema& schema);  // for --help
+// Every key of the given cases as one Markdown table (`rsph keys --markdown`); shared_only: only
+// the keys every case has alike (the README's table).
+std::string describe_schemas_markdown(const std::vector<const Schema*>& schemas, bool shared_only = false);
 
 // The same from YAML text (tests, generated variants).
 template <class SchemaFor>

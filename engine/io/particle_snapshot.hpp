@@ -14,7 +14,11 @@ SnapshotData to_snapshot(const Particles<D>& p, double time, const Box<D>& box, 
     s.time = time;
     s.dimension = D;
     s.scheme = scheme;
-    for (int k = 0; k < D; ++k) s.box_size[k] = box.hi[k] - box.lo[k];
+    for (int k = 0; k < D; ++k) {
+        s.box_size[k] = box.hi[k] - box.lo[k];
+        s.box_lower_corner[k] = box.lo[k];
+        s.periodic[k] = box.periodic[k] ? 1 : 0;
+    }
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.kind[i] != ParticleKind::fluid) continue;
         for (int k = 0; k < 3; ++k) {

@@ -166,7 +166,11 @@ void write_header(hid_t file, const SnapshotData& d) {
     write_attr(h, "NumPart_Total_HighWord", H5T_STD_U32LE, H5T_NATIVE_UINT, high_word, 6);
     write_attr(h, "MassTable", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, mass_table, 6);
     write_attr(h, "BoxSize", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.box_size.data(), 3);
+    write_attr(h, "BoxLowerCorner", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.box_lower_corner.data(), 3);
+    write_attr(h, "Periodic", H5T_STD_I32LE, H5T_NATIVE_INT, d.periodic.data(), 3);
     write_attr(h, "Scheme", d.scheme);
+    // How readers (python/rsph_yt.py) tell our snapshots from GADGET's and SWIFT's.
+    write_attr(h, "Code", std::string("rsph"));
     write_attr(h, "NumFilesPerSnapshot", 1);
     write_attr(h, "Redshift", 0.0);
     write_attr(h, "Omega0", 0.0);
@@ -322,6 +326,11 @@ SnapshotData read_snapshot(const std::filesystem::path& file) {
             d.time = read_attr<double>(h, "Time", H5T_NATIVE_DOUBLE);
             d.dimension = read_attr<int>(h, "Dimension", H5T_NATIVE_INT);
             read_attr(h, "BoxSize", H5T_NATIVE_DOUBLE, d.box_size.data(), 3);
+            // Absent from snapshots written before they were added: keep the defaults.
+            if (H5Aexists(h, "BoxLowerCorner") > 0)
+                read_attr(h, "BoxLowerCorner", H5T_NATIVE_DOUBLE, d.box_lower_corner.data(), 3);
+            if (H5Aexists(h, "Periodic") > 0)
+                read_attr(h, "Periodic", H5T_NATIVE_INT, d.periodic.data(), 3);
             d.scheme = read_string_attr(h, "Scheme");
         }
         {

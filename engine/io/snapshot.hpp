@@ -28,6 +28,8 @@ struct SnapshotData {
     double time = 0;
     int dimension = 1;
     std::array<double, 3> box_size{};
+    std::array<double, 3> box_lower_corner{};  // BoxSize cannot say that a tube spans [-0.4, 0.4]
+    std::array<int, 3> periodic{};             // 1 on periodic axes
     std::string scheme;
     UnitSystem units{};
 

@@ -76,7 +76,7 @@ struct NoVisit {
 // every b in [begin, end), appends the extras (a, b) it finds (a's list lacks its partner b) and
 // returns the number of partner entries visited.
 // flatten: the partner loop inlined, so that the running maximum stays in a register (measured:
-// the pass 5-10 % faster; the pair forces' loop is faster left as a call, bench/RESULTS.md).
+// the pass 5-10 % faster; the pair forces' loop is faster left as a call, docs/performance.md).
 template <int D, class Kernel, class Visit>
 [[gnu::flatten, RSPH_VECTOR_CLONES]] std::size_t interactions_range(
     const Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& cand, std::size_t begin, std::size_t end,

@@ -29,7 +29,7 @@
 namespace rsph {
 
 struct DensityParams {
-    double h_factor = 0.9;      // h = h_factor (m/rho)^(1/d); see README "Smoothing length"
+    double h_factor = 0.9;      // h = h_factor (m/rho)^(1/d); see docs/design.md, "Smoothing length"
     double tolerance = 1e-10;   // relative residual of the h-rho relation
     int max_iterations = 60;
     double search_margin = 1.05; // candidate radius = margin * support(h)

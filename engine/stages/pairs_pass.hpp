@@ -4,7 +4,7 @@
 // the work of find_interactions() with SignalSpeedVisitor, in loops without a branch on the
 // partner test. That test is a coin toss for about a third of the candidates, and in the one-loop
 // pass each miss stalled the loads of the next partner (perf: the pass was 17 % of a free-jet step,
-// most of it after the test's branch and on the partner's loads; bench/RESULTS.md).
+// most of it after the test's branch and on the partner's loads; docs/performance.md).
 //
 // Per particle: (1) copy each candidate's squared distance, v_ab . x_ab, h and c into columns (the
 // loads of all candidates overlap); (2) on the columns, the partner test and vsig_ab for every

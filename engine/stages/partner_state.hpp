@@ -2,7 +2,7 @@
 // What a pair reads of its partner, packed into one 128-byte record per particle, built once a step
 // after the density stage (and the ghost states) and read by the pass over pairs
 // (neighbours/neighbour_lists.hpp) and by the pair forces (stages/pair_forces.hpp). Without it the
-// partner loops wait on loads from about ten separate arrays per partner (bench/RESULTS.md).
+// partner loops wait on loads from about ten separate arrays per partner (docs/performance.md).
 // Copies only: every result is bitwise the one computed from the arrays.
 //
 // The first cache line holds what the pass over pairs reads (x, h, v and the sound speed c of

@@ -5,7 +5,7 @@
 // the frame. The viscous term for approaching pairs keeps SPH stable on the strong blast of Test 6.
 // Receding pairs add nothing on purpose: counting them (3|w|) shrinks dt in the near-vacuum
 // expansion of Test 5, which pushes RSPH's sample point eps r/(2 dt) outside the wave fan, onto the
-// outer states, and over-cools the central particles until e < 0 (measured; see README).
+// outer states, and over-cools the central particles until e < 0 (measured: docs/design.md, "Sample range").
 #include <algorithm>
 #include <cmath>
 #include <limits>

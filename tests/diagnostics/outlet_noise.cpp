@@ -1,11 +1,10 @@
-// Not part of the suite: a diagnostic of the pressure outlets (README, Open points). The 2D
+// Not part of the suite: a diagnostic of the pressure outlets (docs/validation/free_jet.md, "Open points"). The 2D
 // channel of the outlet tests (tests/validation/outlet_channel.hpp) with gas at rest plus a
 // random velocity of +-NOISE per component, starting at pressure P_FLUID (ambient 1): the fluid
 // mass, mean pressure, rms and mean velocity at T_END, for RSPH, GSPH and SPH; OUTLETS = 0 puts
 // frozen ghosts at the ends instead (the noise then decays for every scheme and the mass stays).
-// With ghosts that took the gas's internal energy (before 2026-12-17) SPH's channel drained
-// (NOISE 0.05: mass 0.309 at t = 400); with the gas's density, as now, it keeps its mass (1.0000),
-// and what grows is a drift through the channel (SPH mean vx +0.036 at t = 400, GSPH +0.013,
+// With ghosts that take the gas's internal energy instead, SPH's channel drains (NOISE 0.05: mass
+// 0.309 at t = 400); with the gas's density it keeps its mass (1.0000), and what grows is a drift through the channel (SPH mean vx +0.036 at t = 400, GSPH +0.013,
 // RSPH +0.005). The test "gas below or above the ambient pressure returns toward it" of
 // test_outlet.cpp is this with NOISE 0 and P_FLUID 0.9 / 1.1. Build and run from the repository
 // root, after `bash tests/setup.sh` (about a minute for 0.05 400):

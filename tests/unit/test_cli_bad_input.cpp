@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/free_jet_case.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "io/params.hpp"
 
@@ -241,6 +242,26 @@ TEST_CASE("cli: --help lists every key with its default") {
         CHECK(text.find("  h_factor (a number) = 0.9") != std::string::npos);
         CHECK(text.find("  left.rho (a number) = REQUIRED") != std::string::npos);
     }
+    CHECK_FALSE(fs::exists(tmp.path / "out"));
+}
+
+TEST_CASE("cli: --version names the version and the build; keys prints the schema; converge refuses a case it cannot score") {
+    TempDir tmp;
+    const Result v = run_rsph(tmp.path, "--version");
+    CHECK(v.code == 0);
+    const std::string prefix = std::string("rsph ") + RSPH_VERSION_STRING + " (build ";
+    REQUIRE(v.out.rfind(prefix, 0) == 0);
+    const std::string id = v.out.substr(prefix.size(), v.out.size() - prefix.size() - 2);  // the GNU build ID of rsph
+    CHECK(v.out.substr(prefix.size() + id.size()) == ")\n");
+    CHECK(id.size() >= 16);
+    CHECK(id.find_first_not_of("0123456789abcdef") == std::string::npos);
+    const Result k = run_rsph(tmp.path, "keys --markdown");
+    CHECK(k.code == 0);
+    CHECK(k.out == rsph::io::describe_schemas_markdown({&rsph::shock_tube_schema(), &rsph::free_jet_schema()}));
+    const Result c = run_rsph(tmp.path, "converge '" RSPH_SOURCE_DIR "/cases/free_jet_small.yaml'");
+    CHECK(c.code == 2);
+    CHECK(lines_of(c.err).size() == 1);
+    CHECK(c.err.find("free_jet_small.yaml: key 'case': rsph converge supports case shock_tube only") != std::string::npos);
     CHECK_FALSE(fs::exists(tmp.path / "out"));
 }
 

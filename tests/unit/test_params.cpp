@@ -250,3 +250,21 @@ TEST_CASE("params: a key given twice is an error, also as nested and dotted form
     CHECK(mixed.find("'left.rho'") != std::string::npos);
     CHECK(mixed.find(source) != std::string::npos);
 }
+
+TEST_CASE("params: the Markdown key table has one row per key, shared keys once, bounds and defaults as the schema has them") {
+    io::Schema a, b;
+    a.name = "a";
+    b.name = "b";
+    a.keys.push_back(io::key("case", io::KeyType::string, std::nullopt, "case type").one_of({"a"}));
+    b.keys.push_back(io::key("case", io::KeyType::string, std::nullopt, "case type").one_of({"b"}));
+    for (auto* s : {&a, &b}) s->keys.push_back(io::key("cfl", io::KeyType::real, "0.25", "x | y").greater_than(0.0).at_most(1.0));
+    a.keys.push_back(io::key("mass", io::KeyType::real, std::nullopt, "particle mass").greater_than(0.0));
+    const std::string all = io::describe_schemas_markdown({&a, &b});
+    CHECK(all == "| key | case | default | allowed | meaning |\n|---|---|---|---|---|\n"
+                 "| `case` | a | required | a | case type |\n"
+                 "| `case` | b | required | b | case type |\n"
+                 "| `cfl` | all | 0.25 | > 0, <= 1 | x \\| y |\n"
+                 "| `mass` | a | required | > 0 | particle mass |\n");
+    CHECK(io::describe_schemas_markdown({&a, &b}, true) ==
+          "| key | case | default | allowed | meaning |\n|---|---|---|---|---|\n| `cfl` | all | 0.25 | > 0, <= 1 | x \\| y |\n");
+}

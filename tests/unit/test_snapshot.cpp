@@ -59,6 +59,8 @@ SnapshotData sample(std::size_t n, bool with_origin) {
     d.time = 0.1 + 1e-17;
     d.dimension = 3;
     d.box_size = {1.5, 2.0, 0.25};
+    d.box_lower_corner = {-0.75, 0.0, -1e-3};
+    d.periodic = {1, 0, 1};
     d.scheme = "gsph2";
     d.units = UnitSystem::si();
     for (std::size_t i = 0; i < n; ++i) {
@@ -80,6 +82,8 @@ void check_equal(const SnapshotData& a, const SnapshotData& b) {
     CHECK(std::memcmp(&a.time, &b.time, sizeof a.time) == 0);
     CHECK(a.dimension == b.dimension);
     CHECK(a.box_size == b.box_size);
+    CHECK(a.box_lower_corner == b.box_lower_corner);
+    CHECK(a.periodic == b.periodic);
     CHECK(a.scheme == b.scheme);
     CHECK(a.units == b.units);
     CHECK(a.size() == b.size());
@@ -119,6 +123,17 @@ std::vector<unsigned> uint_attr(hid_t file, const char* group, const char* name)
     return v;
 }
 
+std::string string_attr(hid_t file, const char* group, const char* name) {
+    const hid_t a = H5Aopen_by_name(file, group, name, H5P_DEFAULT, H5P_DEFAULT);
+    REQUIRE(a >= 0);
+    const hid_t t = H5Aget_type(a);
+    std::string s(H5Tget_size(t), '\0');
+    CHECK(H5Aread(a, t, s.data()) >= 0);
+    H5Tclose(t);
+    H5Aclose(a);
+    return s.substr(0, s.find('\0'));
+}
+
 // Dimensions of a dataset, or empty if it does not exist.
 std::vector<hsize_t> dataset_dims(const fs::path& file, const std::string& path) {
     H5File f(file);
@@ -134,9 +149,10 @@ std::vector<hsize_t> dataset_dims(const fs::path& file, const std::string& path)
 
 const char* const kHeaderAttrs[] = {
     "Time", "Dimension", "NumPart_ThisFile", "NumPart_Total", "NumPart_Total_HighWord",
-    "MassTable", "BoxSize", "Scheme", "NumFilesPerSnapshot", "Redshift", "Omega0",
-    "OmegaLambda", "HubbleParam", "Flag_Sfr", "Flag_Cooling", "Flag_Feedback",
-    "Flag_StellarAge", "Flag_Metals", "Flag_Entropy_ICs", "Flag_DoublePrecision"};
+    "MassTable", "BoxSize", "BoxLowerCorner", "Periodic", "Scheme", "Code",
+    "NumFilesPerSnapshot", "Redshift", "Omega0", "OmegaLambda", "HubbleParam", "Flag_Sfr",
+    "Flag_Cooling", "Flag_Feedback", "Flag_StellarAge", "Flag_Metals", "Flag_Entropy_ICs",
+    "Flag_DoublePrecision"};
 const char* const kUnitAttrs[] = {"Unit mass in cgs (U_M)", "Unit length in cgs (U_L)",
                                   "Unit time in cgs (U_t)", "Unit current in cgs (U_I)",
                                   "Unit temperature in cgs (U_T)"};
@@ -206,6 +222,8 @@ TEST_CASE("snapshot round trip is bitwise exact and carries the GADGET/SWIFT hea
         INFO("Units attribute " << name);
         CHECK(has_attr(f.id, "Units", name));
     }
+    // rsph_yt's frontend claims a file by this, and yt's GADGET/SWIFT ones must not read "SWIFT".
+    CHECK(string_attr(f.id, "Header", "Code") == "rsph");
     CHECK(uint_attr(f.id, "Header", "NumPart_ThisFile") == std::vector<unsigned>{5, 0, 0, 0, 0, 0});
     CHECK(uint_attr(f.id, "Header", "NumPart_Total") == std::vector<unsigned>{5, 0, 0, 0, 0, 0});
     CHECK(uint_attr(f.id, "Header", "NumPart_Total_HighWord") ==

@@ -74,16 +74,16 @@ TEST_CASE("outlets: like an open pipe end, an outlet reflects sound with the opp
 }
 
 // The outlet is where the gas meets the ambient pressure: gas in the channel below p_a must draw
-// ambient gas in and gas above it must flow out, both back toward p_a. Ghosts that took the gas's
-// internal energy instead of its density (the buffer before 2026-12-17) did the opposite: their
-// density p_a / ((gamma - 1) e) was above that of gas expanded below p_a, so they pushed less
-// than it (boundary/outlet_buffer.hpp). Measured with those ghosts at t = 100, from 0.9 / 1.1:
+// ambient gas in and gas above it must flow out, both back toward p_a. Ghosts that take the gas's
+// internal energy instead of its density do the opposite: their density p_a / ((gamma - 1) e) is
+// above that of gas expanded below p_a, so they push less than it (boundary/outlet_buffer.hpp).
+// Measured with such ghosts at t = 100, from 0.9 / 1.1:
 // SPH 0.107 (mass 0.18 of the start: the channel drained) / 1.267; RSPH 0.962 / 1.039; GSPH
 // 0.942 / 1.024. With the gas's density: SPH 0.941 / 1.047, RSPH 0.947 / 1.020, GSPH 0.952 /
 // 1.014, and the mass goes the way it should: up by two columns (32 particles) from 0.9, down
-// by two from 1.1. So this catches SPH's failure; RSPH and GSPH, where the old ghosts' error was
-// about half as strong (p* (1/rho_a^2 + 1/rho_b^2)), still passed it by t = 100; their failure
-// showed in 3D (the free jet: README, Open points).
+// by two from 1.1. So this catches SPH's failure; RSPH and GSPH, where such ghosts' error is
+// about half as strong (p* (1/rho_a^2 + 1/rho_b^2)), still pass it by t = 100; their failure
+// shows in 3D (the free jet: docs/validation/free_jet.md).
 TEST_CASE("outlets: gas below or above the ambient pressure returns toward it") {
     using Case = std::pair<std::string, rsph::SchemeKind>;
     for (const auto& [name, kind] : {Case{"rsph", rsph::SchemeKind::rsph}, Case{"gsph", rsph::SchemeKind::gsph},

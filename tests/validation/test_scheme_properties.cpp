@@ -13,7 +13,7 @@
 #include "graph/step_context.hpp"
 #include "graph/step_graph.hpp"
 #include "riemann/exact.hpp"
-#include "readme.hpp"
+#include "records.hpp"
 #include "run_case.hpp"
 
 using rsph::test::run_case;
@@ -248,25 +248,51 @@ TEST_CASE("Test 1: RSPH resolves the shock more sharply than GSPH order 1 and SP
         width = shock_width(pr, rho_post, 0.25, s_shock * t, dx_pre);
         wiggle = contact_wiggle(pr, p_star, u_star * t, 0.03);
     };
-    double w_rsph, c_rsph, w_gsph, c_gsph, w_sph, c_sph;
-    measure({"scheme=rsph"}, w_rsph, c_rsph);
-    measure({"scheme=gsph", "gsph.order=1"}, w_gsph, c_gsph);
-    measure({"scheme=sph", "sph.alpha=1", "sph.beta=2"}, w_sph, c_sph);
-    MESSAGE("shock 10-90% width (pre-shock spacings): rsph " << w_rsph << ", gsph " << w_gsph << ", sph " << w_sph);
-    MESSAGE("contact pressure wiggle max|p - p*|/p*: rsph " << c_rsph << ", gsph " << c_gsph << ", sph " << c_sph);
-    CHECK(w_rsph < w_gsph);
-    CHECK(w_rsph < w_sph);
-    CHECK(c_rsph < 0.5 * c_sph);
-    CHECK(c_rsph < 0.02);  // measured 0.018; GSPH order 1: 0.013 (README)
-    // ... and the README states these numbers as measured here
+    struct Scheme {
+        const char* name;
+        const char* label;
+        std::vector<std::string> sets;
+        double width = 0.0, wiggle = 0.0;
+    };
+    std::vector<Scheme> schemes = {{"rsph", "RSPH", {"scheme=rsph"}},
+                                   {"gsph", "GSPH (order 1, HLLC)", {"scheme=gsph", "gsph.order=1", "riemann=hllc"}},
+                                   {"sph", "SPH (alpha=1, beta=2)", {"scheme=sph", "sph.alpha=1", "sph.beta=2"}}};
+    for (auto& s : schemes) measure(s.sets, s.width, s.wiggle);
+    const Scheme &rs = schemes[0], &gs = schemes[1], &sp = schemes[2];
+    MESSAGE("shock 10-90% width (pre-shock spacings): rsph " << rs.width << ", gsph " << gs.width << ", sph " << sp.width);
+    MESSAGE("contact pressure wiggle max|p - p*|/p*: rsph " << rs.wiggle << ", gsph " << gs.wiggle << ", sph " << sp.wiggle);
+    CHECK(rs.width < gs.width);
+    CHECK(rs.width < sp.width);
+    CHECK(rs.wiggle < 0.5 * sp.wiggle);
+    CHECK(rs.wiggle < 0.02);  // measured 0.018; GSPH order 1: 0.013
+    // ... and the record the docs' table is rendered from (cases/results/test1_properties.json)
+    // holds them to the digits it keeps: RSPH_WRITE_RECORDS=1 writes it.
     using rsph::test::decimals;
-    const std::string widths = "shock 10-90 % density rise: RSPH " + decimals(1, w_rsph) + " pre-shock spacings, GSPH order 1 " +
-                               decimals(1, w_gsph) + ", SPH " + decimals(1, w_sph) + ";";
-    const std::string wiggles = "max |p - p*|/p* within 0.03 of it: RSPH " + decimals(3, c_rsph) + ", GSPH " +
-                                decimals(3, c_gsph) + ",";
-    CHECK_MESSAGE(rsph::test::readme_says(widths), "README.md should say: " << widths);
-    CHECK_MESSAGE(rsph::test::readme_says(wiggles), "README.md should say: " << wiggles);
-    CHECK_MESSAGE(rsph::test::readme_says("  SPH " + decimals(3, c_sph) + "."), "README.md: SPH's wiggle " << c_sph);
+    const int width_digits = 1, wiggle_digits = 3;
+    if (rsph::test::writing_records()) {
+        nlohmann::ordered_json j;
+        j["made_by"] = "RSPH_WRITE_RECORDS=1 rsph_validation_tests -tc='Test 1: RSPH resolves*'";
+        j["quantities"] = {{"shock_width", "the shock's 10-90 % density rise, in pre-shock particle spacings"},
+                           {"contact_wiggle", "max |p - p*|/p* within 0.03 of the contact"}};
+        j["decimals"] = {{"shock_width", width_digits}, {"contact_wiggle", wiggle_digits}};
+        for (const auto& s : schemes)
+            j["schemes"][s.name] = {{"label", s.label},
+                                    {"sets", s.sets},
+                                    {"shock_width", std::stod(decimals(width_digits, s.width))},
+                                    {"contact_wiggle", std::stod(decimals(wiggle_digits, s.wiggle))}};
+        rsph::test::write_record("test1_properties.json", j);
+    }
+    const auto record = rsph::test::read_record("test1_properties.json");
+    CHECK(record.at("decimals").at("shock_width").get<int>() == width_digits);
+    CHECK(record.at("decimals").at("contact_wiggle").get<int>() == wiggle_digits);
+    for (const auto& s : schemes) {
+        const std::string scheme = s.name;
+        CAPTURE(scheme);
+        const auto& rec = record.at("schemes").at(scheme);
+        CHECK(rec.at("sets").get<std::vector<std::string>>() == s.sets);
+        CHECK(decimals(width_digits, s.width) == decimals(width_digits, rec.at("shock_width").get<double>()));
+        CHECK(decimals(wiggle_digits, s.wiggle) == decimals(wiggle_digits, rec.at("contact_wiggle").get<double>()));
+    }
 }
 
 TEST_CASE("the h-rho iteration converges for every particle and step, also where the truncated kernel jumps") {

@@ -51,7 +51,7 @@ TEST_CASE("shock tube: a run continued from its checkpoint is bitwise the uninte
         CHECK(a.start.energy == b.start.energy);
         CHECK(a.end.energy == b.end.energy);
         // the counters cover the whole run: one pair-force stage per step, and the rebuilds of
-        // both sittings (plus the one a continued run starts with)
+        // both parts (plus the one a continued run starts with)
         const auto forces = static_cast<int>(rsph::Stage::pair_forces);
         CHECK(a.timers.calls[forces] == b.timers.calls[forces]);
         CHECK(a.timers.neighbour_rebuilds >= b.timers.neighbour_rebuilds);

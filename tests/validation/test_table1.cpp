@@ -1,15 +1,16 @@
 // The six shock tubes of Table 1 with every scheme: each runs to t_f and stays within an L1(rho)
 // bound of the exact solution (eq. 34). Test 1's bounds are the targets of the core issue; the
-// others are today's measured values (README table) plus 15%, so a regression shows. The README's
-// two tables of these runs (Test 1's L1 of every field with the step counts, and L1(rho) of all
-// six tests) must state what the runs give, to the digits they print.
+// others are measured values plus 15%, so a regression shows. The record the tables of these runs
+// are rendered from (cases/results/shock_tubes.json, python3 cases/shock_tube_results.py) must
+// hold what the runs give: every field's L1 to the five decimals the tables print, and the steps.
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "readme.hpp"
+#include "records.hpp"
 #include "run_case.hpp"
 
 namespace {
@@ -56,36 +57,21 @@ TEST_CASE("Table 1: all six shock tubes, every scheme, L1(rho) against the exact
         }
     }
 
-    {  // README: L1(rho) of all six tests (cases/table1_all.sh)
-        const auto rows = rsph::test::readme_table("### All six tests of Table 1 (Figs. 7-11)");
-        REQUIRE(rows.size() == 6);
-        for (int test = 1; test <= 6; ++test) {
-            const auto& row = rows[static_cast<std::size_t>(test - 1)];
-            REQUIRE(row.size() == 5);
-            CHECK(row[0] == std::to_string(test));
-            for (std::size_t k = 0; k < variants.size(); ++k) {
-                const std::string variant = variants[k].name;
-                CAPTURE(test);
-                CAPTURE(variant);
-                CHECK(row[k + 1] == rsph::test::decimals(5, results[test][variant].l1.rho));
-            }
+    // The record: the same runs through the command line (cases/shock_tube_results.py).
+    const auto record = rsph::test::read_record("shock_tubes.json");
+    using rsph::test::decimals;
+    for (int test = 1; test <= 6; ++test)
+        for (const auto& v : variants) {
+            const std::string variant = v.name;
+            CAPTURE(test);
+            CAPTURE(variant);
+            const auto& rec = record.at("tests").at(std::to_string(test)).at(variant);
+            const auto& r = results[test][variant];
+            CHECK(decimals(5, r.l1.rho) == decimals(5, rec.at("l1").at("rho").get<double>()));
+            CHECK(decimals(5, r.l1.v) == decimals(5, rec.at("l1").at("v").get<double>()));
+            CHECK(decimals(5, r.l1.p) == decimals(5, rec.at("l1").at("p").get<double>()));
+            CHECK(decimals(5, r.l1.e) == decimals(5, rec.at("l1").at("e").get<double>()));
+            CHECK(r.steps == rec.at("steps").get<std::uint64_t>());
+            CHECK(record.at("variants").at(variant).get<std::vector<std::string>>() == v.sets);  // the same runs
         }
-    }
-    {  // README: Test 1's L1 of every field and its steps (cases/test1_comparison.sh)
-        const auto rows = rsph::test::readme_table("### Test 1 (Figs. 2-4)");
-        const std::map<std::string, std::string> variant_of = {
-            {"RSPH", "rsph"}, {"GSPH (order 1, HLLC)", "gsph"}, {"SPH (alpha=1, beta=2)", "sph"}};
-        REQUIRE(rows.size() == variant_of.size());
-        for (const auto& row : rows) {
-            CAPTURE(row[0]);
-            REQUIRE(variant_of.count(row[0]) == 1);
-            REQUIRE(row.size() == 7);
-            const auto& r = results[1][variant_of.at(row[0])];
-            CHECK(row[1] == rsph::test::decimals(5, r.l1.rho));
-            CHECK(row[2] == rsph::test::decimals(5, r.l1.v));
-            CHECK(row[3] == rsph::test::decimals(5, r.l1.p));
-            CHECK(row[4] == rsph::test::decimals(5, r.l1.e));
-            CHECK(row[5] == std::to_string(r.steps));
-        }
-    }
 }
