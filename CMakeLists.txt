@@ -13,6 +13,24 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RSPH_BUILD_TESTS "Build the doctest suite" ON)
 option(RSPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 
+# Sanitizer builds (tests/sanitizers.sh): -DRSPH_SANITIZE=address,undefined or thread instruments
+# every target of the project, compile and link. A TSan build leaves out the AVX2 clones: their
+# ifunc resolvers run while the loader relocates, before the TSan runtime is up, and the binary
+# segfaults before main.
+set(RSPH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread (empty: none)")
+if(RSPH_SANITIZE)
+  add_compile_options(-fsanitize=${RSPH_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RSPH_SANITIZE})
+  if(RSPH_SANITIZE MATCHES "thread")
+    set(RSPH_CLONES OFF CACHE BOOL "Carry the AVX2 clones of the hot loops (OFF: the portable SSE2 code only)" FORCE)
+  endif()
+endif()
+# libFuzzer targets (tests/fuzz/, clang only): every target gets the coverage instrumentation.
+option(RSPH_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(RSPH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Every dependency is a Debian package (see tests/setup.sh); nothing is downloaded.
 find_package(TBB REQUIRED COMPONENTS tbb)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

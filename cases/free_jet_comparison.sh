@@ -71,7 +71,7 @@ for stage in ${RSPH_COMPARISON_STAGES:-$t_end}; do
       echo "$v: at t = $stage s"
     else
       resume=()
-      if [ -f "$out/$v/checkpoint.bin" ]; then resume=(--restart "$out/$v"); echo "$v: continuing from its checkpoint to t = $stage s"
+      if [ -f "$out/$v/checkpoint.bin" ] || [ -f "$out/$v/checkpoint.prev.bin" ]; then resume=(--restart "$out/$v"); echo "$v: continuing from its checkpoint to t = $stage s"
       else echo "$v: starting, to t = $stage s"; fi
       echo "$v: progress (simulated time, step, particles, ETA) every 100 steps in $out.$v.log"
       # shellcheck disable=SC2086

@@ -5,7 +5,12 @@ add_library(rsph_engine STATIC
   io/snapshot.cpp
   io/xdmf.cpp
   io/run_output.cpp
+  io/checkpoint.cpp
+  io/xxhash64.cpp
+  io/atomic_file.cpp
+  io/folder_lock.cpp
   io/build_id.cpp
+  io/limits.cpp
   cases/scheme_keys.cpp
   cases/shock_tube.cpp
   cases/shock_tube_case.cpp
@@ -38,7 +43,7 @@ if(NOT RSPH_CLONES)
   target_compile_definitions(rsph_engine PUBLIC RSPH_NO_CLONES)
 endif()
 
-add_executable(rsph app/main.cpp app/bench_command.cpp)
+add_executable(rsph app/main.cpp app/bench_command.cpp app/operator_new.cpp)
 target_link_libraries(rsph PRIVATE rsph_engine CLI11::CLI11 rsph_warnings)
 target_compile_definitions(rsph PRIVATE RSPH_VERSION="${PROJECT_VERSION}")
 set_target_properties(rsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

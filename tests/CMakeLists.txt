@@ -79,3 +79,32 @@ endforeach()
 # cmake --install gives a tree whose rsph runs its own case files (tests/scripts/check_install_tree.sh).
 add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_install_tree.sh
          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_tree)
+# Fuzzing (tests/fuzz/README.md): the readers of untrusted input (YAML case files with --set,
+# checkpoints as found and as the writer seals them, snapshots) under the deterministic mutation
+# harness, 2000 inputs each from a fixed seed; every input of tests/fuzz/regressions/TARGET must
+# pass too. Seeds: the committed corpus, the case files, and a checkpoint and snapshots that this
+# build's rsph writes (so that the seeds follow the file formats).
+add_library(rsph_fuzz_targets STATIC fuzz/targets.cpp)
+target_link_libraries(rsph_fuzz_targets PUBLIC rsph_engine PRIVATE rsph_warnings)
+add_executable(rsph_fuzz fuzz/harness.cpp)
+target_link_libraries(rsph_fuzz PRIVATE rsph_fuzz_targets rsph_warnings)
+add_test(NAME fuzz_seeds COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/shock_tube_test1.yaml --quiet --set mass=0.02
+         --set checkpoint.interval=0.05 --set output.interval=0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds)
+set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
+foreach(target yaml checkpoint checkpoint_sealed snapshot)
+  add_test(NAME fuzz_smoke_${target} COMMAND rsph_fuzz ${target} --inputs 2000 --seconds 300 --seed 1
+           --replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target} --corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+           --corpus ${PROJECT_SOURCE_DIR}/cases --corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds
+           --crash-dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_crashes/${target})
+  set_tests_properties(fuzz_smoke_${target} PROPERTIES FIXTURES_REQUIRED fuzz_seeds)
+endforeach()
+# libFuzzer (-DRSPH_FUZZ=ON with clang and ASan, as tests/fuzz/run.sh --libfuzzer configures it;
+# ASan's runtime holds the coverage callbacks the other targets need): the same targets.
+if(RSPH_FUZZ)
+  foreach(target yaml checkpoint checkpoint_sealed snapshot)
+    add_executable(rsph_libfuzzer_${target} fuzz/libfuzzer.cpp)
+    target_link_libraries(rsph_libfuzzer_${target} PRIVATE rsph_fuzz_targets rsph_warnings)
+    target_compile_definitions(rsph_libfuzzer_${target} PRIVATE RSPH_FUZZ_TARGET="${target}")
+    target_link_options(rsph_libfuzzer_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

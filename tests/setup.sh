@@ -12,6 +12,10 @@ if [[ "${RSPH_CLIENTS:-0}" == 1 ]]; then
   # python3-paraview holds pvpython: without recommends, paraview alone does not pull it in.
   packages+=(python3-yt paraview python3-paraview)
 fi
+if [[ "${RSPH_FUZZ:-0}" == 1 ]]; then
+  # libFuzzer (tests/fuzz/run.sh --libfuzzer): clang and its runtime libraries.
+  packages+=(clang libclang-rt-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/lattice_box.hpp"
+#include "core/activity.hpp"
 #include "graph/step_graph.hpp"
+#include "io/limits.hpp"
 
 namespace rsph::app {
 
@@ -34,13 +36,26 @@ int bench_dim(const BenchOptions& opt) {
     } else if (opt.scheme == "rsph") {
         ctx.scheme.kind = SchemeKind::rsph;
     } else {
-        throw std::invalid_argument("--scheme: unknown scheme '" + opt.scheme + "' (sph, gsph, gsph2, rsph)");
+        throw io::ParamError("--scheme: unknown scheme '" + opt.scheme + "' (sph, gsph, gsph2, rsph)");
     }
     ctx.block_graph = opt.graph == "blocks";
     if (opt.pair_block > 0) ctx.pair_block = static_cast<std::size_t>(opt.pair_block);
+    // The lattice counted in doubles and checked against the machine before it is allocated.
+    const double side = std::max(2.0, std::round(std::pow(static_cast<double>(opt.n), 1.0 / D)));
+    const double particles = std::pow(side, D);
+    if (particles > io::max_indexable_particles)
+        throw io::ParamError("--n " + io::count_text(static_cast<double>(opt.n)) + ": " + io::count_text(particles) +
+                             " particles, more than the " + io::number_text(io::max_indexable_particles) +
+                             " a run can index (32-bit neighbour lists)");
+    const double need = io::memory_bytes(D, ctx.density.h_factor, particles), have = io::physical_memory_bytes();
+    if (have > 0.0 && need > have)
+        throw io::ParamError("--n " + io::count_text(static_cast<double>(opt.n)) + ": " + io::count_text(particles) +
+                             " particles need about " + io::bytes_text(need) + " of memory, more than the " +
+                             io::bytes_text(have) + " this machine has");
     LatticeBox box;
-    box.n = std::max(2, static_cast<int>(std::lround(std::pow(static_cast<double>(opt.n), 1.0 / D))));
+    box.n = static_cast<int>(side);
     box.density_jump = opt.density_jump;
+    activity::set("setting up the bench box (" + io::count_text(particles) + " particles)");
     make_lattice_box<D>(box, ctx);
 
     StepGraph<StepContext<D>> graph(ctx);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/limits.hpp"
+
 namespace rsph {
 
 double FreeJetSetup::head_speed_estimate() const {
@@ -10,15 +12,19 @@ double FreeJetSetup::head_speed_estimate() const {
 }
 
 int jet_ghost_layers(double h_factor, double support_factor) {
-    return static_cast<int>(std::ceil(support_factor * h_factor)) + 1;
+    return static_cast<int>(io::narrow_count(std::ceil(support_factor * h_factor), 1e6, "jet ghost layers")) + 1;
 }
 
 std::uint64_t make_free_jet(const FreeJetSetup& s, double support_factor, Particles<3>& p, Box<3>& box) {
     const IdealGas eos{s.gamma};
     const double dx = s.spacing;
-    const int nx = std::max(1, static_cast<int>(std::lround(s.box_x / dx)));
-    const int ny = std::max(1, static_cast<int>(std::lround(s.box_y / dx)));
-    const int nz = std::max(1, static_cast<int>(std::lround(s.box_z / dx)));
+    // Counted in doubles and narrowed only when they fit: a box key cannot wrap them.
+    const auto axis = [&](double extent, const char* what) {
+        return static_cast<int>(io::narrow_count(std::max(1.0, std::round(extent / dx)), 1e9, what));
+    };
+    const int nx = axis(s.box_x, "free jet: cells along x"), ny = axis(s.box_y, "free jet: cells along y"),
+              nz = axis(s.box_z, "free jet: cells along z");
+    io::narrow_count(static_cast<double>(nx) * ny * nz, io::max_indexable_particles, "free jet: particles");
     box.lo = Vec<3>(-0.5 * nx * dx, -0.5 * ny * dx, 0.0);
     box.hi = Vec<3>(0.5 * nx * dx, 0.5 * ny * dx, nz * dx);
     box.periodic = {false, false, false};

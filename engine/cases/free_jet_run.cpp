@@ -102,20 +102,25 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     csv << "time,jet_front,momentum_estimate,jet_mass,particles\n";
     nlohmann::json restored_outputs = nlohmann::json::array();
     if (opt.restart) {
-        const auto meta = restore_checkpoint(ctx, *opt.restart, params, free_jet_schema());
-        res.wall_seconds_before = meta.at("wall_seconds").get<double>();
-        bc.next_id = meta.at("next_id").get<std::uint64_t>();
-        bc.injected = meta.at("injected").get<std::uint64_t>();
-        bc.removed = meta.at("removed").get<std::uint64_t>();
-        bc.entered = meta.at("entered").get<std::uint64_t>();
-        bc.not_refilled = meta.value("not_refilled", std::uint64_t{0});  // absent from older checkpoints
-        max_particles = meta.at("max_particles").get<std::size_t>();
-        csv.str("");
-        csv << meta.at("csv").get<std::string>();
-        for (const auto& f : meta.at("front"))
-            res.front.push_back({f.at(0).get<double>(), f.at(1).get<double>(), f.at(2).get<double>(),
-                                 f.at(3).get<double>(), f.at(4).get<std::size_t>()});
-        restored_outputs = meta.at("outputs");
+        auto read_jet = [&](const io::CheckpointHeader& h) {
+            res.wall_seconds_before = h.real("wall_seconds");
+            bc.next_id = h.count("next_id");
+            bc.injected = h.count("injected");
+            bc.removed = h.count("removed");
+            bc.entered = h.count("entered");
+            bc.not_refilled = h.count("not_refilled");
+            max_particles = h.count("max_particles");
+            csv.str("");
+            csv << h.string("csv");
+            res.front = h.read("front", [](const nlohmann::json& a) {
+                std::vector<JetFrontSample> front;
+                for (const auto& f : a)
+                    front.push_back({f.at(0).get<double>(), f.at(1).get<double>(), f.at(2).get<double>(),
+                                     f.at(3).get<double>(), f.at(4).get<std::size_t>()});
+                return front;
+            });
+        };
+        restored_outputs = restore_checkpoint(ctx, *opt.restart, params, free_jet_schema(), read_jet);
     } else {
         balance_lattice_density(ctx, res.setup);
     }
@@ -144,9 +149,9 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         }
     };
     const auto t0 = std::chrono::steady_clock::now();
-    auto on_checkpoint = [&](Context& c, Particles<3>& raw) {
+    auto on_checkpoint = [&](Context& c, CheckpointState<Context>& raw) {
         if (!out) return;
-        nlohmann::json meta = checkpoint_header(c, params, free_jet_schema(), *out);
+        nlohmann::json meta = checkpoint_header(c, raw, params, free_jet_schema(), *out);
         meta["wall_seconds"] = res.wall_seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         meta["next_id"] = bc.next_id;
         meta["injected"] = bc.injected;
@@ -157,17 +162,21 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
         meta["csv"] = csv.str();
         meta["front"] = nlohmann::json::array();
         for (const auto& f : res.front) meta["front"].push_back({f.time, f.front, f.estimate, f.jet_mass, f.particles});
-        io::write_checkpoint(*opt.out / "checkpoint.bin", raw, meta);
+        io::write_checkpoint(*opt.out / "checkpoint.bin", raw.parts, meta);
     };
     RunControl ctl;
     ctl.t_end = params.real("t_end");
     ctl.output_interval = params.real("output.interval");
     ctl.checkpoint_interval = params.real("checkpoint.interval");
     Progress progress(opt.progress, opt.progress_every);
+    std::optional<io::WriteError> write_failure;  // recorded in summary.json, then thrown
     try {
         run_loop(ctx, ctl, on_output, progress, on_checkpoint);
     } catch (const RunFailure& f) {
         res.failure = f.what();
+    } catch (const io::WriteError& e) {
+        write_failure = e;
+        res.failure = e.what();
     }
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     res.updates_per_second = progress.updates_per_second();
@@ -182,7 +191,7 @@ FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) 
     res.inlet_mass_flux = res.time > 0.0 ? static_cast<double>(bc.injected) * m_jet / res.time : 0.0;
     res.timers = ctx.timers;
     res.final_state = std::move(ctx.parts);
-    if (out) io::write_json_atomic(*opt.out / "summary.json", summary(params, res, opt));
+    if (out) io::write_summary(*opt.out / "summary.json", summary(params, res, opt), write_failure);
     return res;
 }
 

@@ -4,13 +4,14 @@
 #include <cstdlib>
 
 #include "core/eos.hpp"
+#include "io/limits.hpp"
 
 namespace rsph {
 
 int far_field_layers(double h_factor, double support_factor) {
     // Particles near the ends keep roughly the lattice spacing; 1.5x the support leaves room for
     // h to grow before the end is seen.
-    return static_cast<int>(std::ceil(1.5 * support_factor * h_factor)) + 1;
+    return static_cast<int>(io::narrow_count(std::ceil(1.5 * support_factor * h_factor), 1e6, "far-field layers")) + 1;
 }
 
 Particles<1> make_shock_tube(const ShockTubeSetup& s, double support_factor, Box<1>& box) {
@@ -22,12 +23,14 @@ Particles<1> make_shock_tube(const ShockTubeSetup& s, double support_factor, Box
 
     const double f = s.spacing_factor;
     double dxl = f * s.mass / s.left.rho, dxr = f * s.mass / s.right.rho;
-    long nl = std::lround(std::floor((s.x_interface - s.x_min) / dxl));
-    long nr = std::lround(std::floor((s.x_max - s.x_interface) / dxr));
+    // Counted in doubles and narrowed only when they fit: an absurd mass cannot wrap them.
+    const double most = io::max_indexable_particles;
+    long nl = io::narrow_count(std::floor((s.x_interface - s.x_min) / dxl), most, "shock tube: left particles");
+    long nr = io::narrow_count(std::floor((s.x_max - s.x_interface) / dxr), most, "shock tube: right particles");
     if (periodic) {
         // A whole number of cells per side, so the wrap joins the lattices without a gap.
-        nl = std::max(1L, std::lround((s.x_interface - s.x_min) / dxl));
-        nr = std::max(1L, std::lround((s.x_max - s.x_interface) / dxr));
+        nl = std::max(1L, io::narrow_count(std::round((s.x_interface - s.x_min) / dxl), most, "shock tube: left particles"));
+        nr = std::max(1L, io::narrow_count(std::round((s.x_max - s.x_interface) / dxr), most, "shock tube: right particles"));
         dxl = (s.x_interface - s.x_min) / static_cast<double>(nl);
         dxr = (s.x_max - s.x_interface) / static_cast<double>(nr);
     }

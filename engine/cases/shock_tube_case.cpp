@@ -1,6 +1,11 @@
 #include "cases/shock_tube_case.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "cases/scheme_keys.hpp"
+#include "core/eos.hpp"
+#include "kernels/gaussian.hpp"
 
 namespace rsph {
 
@@ -49,11 +54,46 @@ ShockTubeSetup shock_tube_from_params(const io::Params& p) {
     s.boundary = p.string("boundary") == "periodic" ? TubeBoundary::periodic : TubeBoundary::far_field;
     s.match_density = p.boolean("match_density");
     if (!(s.x_max > s.x_min)) p.fail("x_max", "must be greater than x_min");
+    if (!std::isfinite(s.x_max - s.x_min)) p.fail("x_max", "x_max - x_min must be a finite length");
     if (!(s.x_interface > s.x_min && s.x_interface < s.x_max)) p.fail("x_interface", "must lie inside (x_min, x_max)");
     const double dx = std::max(s.mass / s.left.rho, s.mass / s.right.rho);
     if (s.x_max - s.x_interface < 2.0 * dx || s.x_interface - s.x_min < 2.0 * dx)
         p.fail("mass", "too large: fewer than two particles on one side of the tube");
+    io::check_run_estimate(p, shock_tube_estimate(p, s));
     return s;
+}
+
+io::RunEstimate shock_tube_estimate(const io::Params& p, const ShockTubeSetup& s) {
+    io::RunEstimate e;
+    e.count_key = "mass";
+    e.dimension = 1;
+    e.h_factor = s.h_factor;
+    // The lattice spacing as make_shock_tube lays it, up to match_density's stretch (1 + 7e-4 at
+    // h_factor 0.9): counted in doubles, so that no key can wrap a count.
+    const double dxl = s.mass / s.left.rho, dxr = s.mass / s.right.rho;
+    const bool periodic = s.boundary == TubeBoundary::periodic;
+    const double nl = periodic ? std::max(1.0, std::round((s.x_interface - s.x_min) / dxl))
+                               : std::floor((s.x_interface - s.x_min) / dxl);
+    const double nr = periodic ? std::max(1.0, std::round((s.x_max - s.x_interface) / dxr))
+                               : std::floor((s.x_max - s.x_interface) / dxr);
+    const double nb = periodic ? 0.0 : 2.0 * far_field_layers(s.h_factor, GaussianKernel<1>::support_factor);
+    e.fluid = nl + nr;
+    e.particles = e.fluid + nb;
+    e.snapshot_particles = e.particles;
+    e.count_detail = "mass " + io::count_text(s.mass) + " over the tube's length " + io::count_text(s.x_max - s.x_min) +
+                     " gives " + io::count_text(e.particles) + " particles (" + io::count_text(nl) + " left, " +
+                     io::count_text(nr) + " right, " + io::count_text(nb) + " far-field)";
+    // dt = cfl h / vsig over the pairs at t = 0: within each side vsig = 2c, across the interface
+    // c_l + c_r + 3 max(0, v_l - v_r) (stages/timestep.hpp)
+    const IdealGas eos{s.gamma};
+    const double cl = eos.sound_speed(s.left.rho, s.left.p), cr = eos.sound_speed(s.right.rho, s.right.p);
+    const double vsig = std::max({2.0 * cl, 2.0 * cr, cl + cr + 3.0 * std::max(0.0, s.left.u - s.right.u)});
+    e.dt = p.real("cfl") * s.h_factor * std::min(dxl, dxr) / vsig;
+    e.t_end = p.real("t_end");
+    e.snapshots = io::snapshot_count(e.t_end, p.real("output.interval"));
+    e.checkpoints = io::checkpoint_count(e.t_end, p.real("checkpoint.interval"));
+    e.steps = io::step_count(e.t_end, e.dt, e.snapshots, e.checkpoints);
+    return e;
 }
 
 }  // namespace rsph

@@ -54,9 +54,10 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     res.start = conserved_totals(ctx.parts);
     nlohmann::json restored_outputs = nlohmann::json::array();
     if (opt.restart) {
-        const auto meta = restore_checkpoint(ctx, *opt.restart, params, shock_tube_schema());
-        res.start = ConservedTotals::from_json(meta.at("start"));  // of the run's t = 0
-        restored_outputs = meta.at("outputs");
+        auto read_start = [&](const io::CheckpointHeader& h) {  // the totals of the run's t = 0
+            res.start = h.read("start", ConservedTotals::from_json);
+        };
+        restored_outputs = restore_checkpoint(ctx, *opt.restart, params, shock_tube_schema(), read_start);
     }
     std::optional<io::RunOutput> out;
     if (opt.out) out.emplace(io::open_run_output(*opt.out, restored_outputs, opt.restart.has_value()));
@@ -64,11 +65,11 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     auto on_output = [&](Context& c) {
         if (out) out->write_snapshot(io::to_snapshot(c.parts, c.time, c.box, scheme_name));
     };
-    auto on_checkpoint = [&](Context& c, Particles<1>& raw) {
+    auto on_checkpoint = [&](Context& c, CheckpointState<Context>& raw) {
         if (!out) return;
-        nlohmann::json meta = checkpoint_header(c, params, shock_tube_schema(), *out);
+        nlohmann::json meta = checkpoint_header(c, raw, params, shock_tube_schema(), *out);
         meta["start"] = res.start.to_json();
-        io::write_checkpoint(*opt.out / "checkpoint.bin", raw, meta);
+        io::write_checkpoint(*opt.out / "checkpoint.bin", raw.parts, meta);
     };
     RunControl ctl;
     ctl.t_end = params.real("t_end");
@@ -77,10 +78,14 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     Progress progress(opt.progress, opt.progress_every);
 
     const auto t0 = std::chrono::steady_clock::now();
+    std::optional<io::WriteError> write_failure;  // recorded in summary.json, then thrown
     try {
         run_loop(ctx, ctl, on_output, progress, on_checkpoint);
     } catch (const RunFailure& f) {
         res.failure = f.what();
+    } catch (const io::WriteError& e) {
+        write_failure = e;
+        res.failure = e.what();
     }
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     res.steps = ctx.step;
@@ -92,9 +97,15 @@ ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions&
     res.final_state = std::move(ctx.parts);
 
     if (out) {
-        if (res.failure.empty())
-            io::write_text_atomic(*opt.out / "exact.csv", exact_profile_csv(res.setup, res.final_state, res.time));
-        io::write_json_atomic(*opt.out / "summary.json", shock_tube_summary(params, res, opt));
+        if (res.failure.empty()) {
+            try {
+                io::write_text_atomic(*opt.out / "exact.csv", exact_profile_csv(res.setup, res.final_state, res.time));
+            } catch (const io::WriteError& e) {
+                write_failure = e;
+                res.failure = e.what();
+            }
+        }
+        io::write_summary(*opt.out / "summary.json", shock_tube_summary(params, res, opt), write_failure);
     }
     return res;
 }

@@ -2,6 +2,7 @@
 // Struct-of-arrays particle storage. Each stage touches only the arrays it needs, so fields are
 // separate vectors rather than one particle struct. The count may change (inlets, outlets):
 // `resize`, `append` and `compact` keep every array in step.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -53,6 +54,9 @@ struct Particles {
         f(x); f(v); f(m); f(rho); f(p); f(e); f(h); f(dhdt); f(c); f(id); f(kind); f(origin);
         f(a); f(dedt); f(vhalf);
     }
+    // The arrays' names in for_each_array's order (a checkpoint's sections, io/checkpoint.hpp).
+    static constexpr std::array<const char*, 15> array_names{"x", "v", "m", "rho", "p", "e", "h", "dhdt", "c",
+                                                             "id", "kind", "origin", "a", "dedt", "vhalf"};
 
     void resize(std::size_t n) {
         for_each_array([n](auto& arr) { arr.resize(n); });

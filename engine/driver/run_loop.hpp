@@ -24,6 +24,17 @@ struct RunControl {
     double checkpoint_interval = 0.0;  // 0: no checkpoints
 };
 
+// What a checkpoint holds of the step that reached its time: the particles and the run's counters
+// as they were right after it, before anything was recomputed from them. (An output at the same
+// time prepares neighbours and densities next; a run continued from the checkpoint does that work
+// itself, and counts it.)
+template <class Context>
+struct CheckpointState {
+    decltype(Context::parts) parts;
+    StageTimers timers;
+    DensityDiagnostics density_total;
+};
+
 struct NoCheckpoint {
     template <class C, class P>
     void operator()(C&, P&) const {}
@@ -54,9 +65,8 @@ std::string describe_bad_particle(const Particles<D>& p, std::size_t i, std::uin
 }
 
 // on_output(ctx) is called with a prepared state at t = 0, at every output time and at t_end;
-// on_checkpoint(ctx, particles) after that, with a copy of the particles as they were right after
-// the step that reached the checkpoint time, before anything was recomputed from them, so a run
-// continued from it repeats the same steps bit for bit.
+// on_checkpoint(ctx, state) after that, with the CheckpointState of the step that reached the
+// checkpoint time, so a run continued from it repeats the same steps bit for bit.
 template <class Context, class OnOutput, class OnCheckpoint = NoCheckpoint>
 void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progress& progress,
               OnCheckpoint&& on_checkpoint = {}) {
@@ -87,8 +97,14 @@ void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progres
         if (!(ctx.dt > 0.0) || !std::isfinite(ctx.dt))
             throw RunFailure("time step collapsed to " + std::to_string(ctx.dt) + " at step " + std::to_string(ctx.step));
         const bool checkpoint = ctl.checkpoint_interval > 0.0 && ctx.time >= next_checkpoint;
-        std::optional<decltype(ctx.parts)> raw;
-        if (checkpoint) raw = ctx.parts;
+        std::optional<CheckpointState<Context>> raw;
+        if (checkpoint) {
+            raw = CheckpointState<Context>{ctx.parts, ctx.timers, ctx.density_total};
+            // A continued run has no neighbour lists and builds them at its first neighbour stage;
+            // so does this run, so that both then rebuild and re-query alike and their counters
+            // stay equal (how long lists are kept never changes results: neighbours/candidates.hpp).
+            ctx.rebuild_next = true;
+        }
         if (ctx.time >= next_output) {
             ctx.prepare();
             check(true);

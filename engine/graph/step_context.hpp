@@ -9,6 +9,7 @@
 #include <string>
 
 #include "boundary/wall_states.hpp"
+#include "core/activity.hpp"
 #include "core/box.hpp"
 #include "core/spatial_sort.hpp"
 #include "core/eos.hpp"
@@ -99,8 +100,10 @@ struct StepContext {
 
     template <class F>
     void timed(Stage s, F&& f) {
+        activity::enter_stage(stage_name(s), step, parts.size());  // named by an out-of-memory failure
         const auto t0 = std::chrono::steady_clock::now();
         f();
+        activity::leave_stage();
         const auto t1 = std::chrono::steady_clock::now();
         timers.seconds[static_cast<int>(s)] += std::chrono::duration<double>(t1 - t0).count();
         timers.calls[static_cast<int>(s)] += 1;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -14,17 +15,34 @@ std::string message(const std::string& source, const std::string& path, const st
     return source + ": key '" + path + "': " + what;
 }
 
+// yaml-cpp keeps an alias as a second reference to its anchor's node, so a short file of nested
+// map aliases is a graph that flattening would expand to 2^40 keys: the walk stops at a budget of
+// visited nodes and of flattened text far above any real case file (about 60 keys, 2 KiB).
+struct FlattenBudget {
+    std::size_t nodes = 0;
+    std::size_t bytes = 0;
+    static constexpr std::size_t max_nodes = 100000;
+    static constexpr std::size_t max_bytes = 4u << 20;
+};
+
 void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, std::string>& out,
-             const std::string& source) {
+             const std::string& source, FlattenBudget& budget) {
+    if (++budget.nodes > FlattenBudget::max_nodes)
+        throw ParamError(source + ": more than " + std::to_string(FlattenBudget::max_nodes) +
+                         " keys and values once its YAML aliases are expanded");
     if (node.IsMap()) {
         for (const auto& kv : node) {
             const std::string key = kv.first.as<std::string>();
-            flatten(kv.second, prefix.empty() ? key : prefix + "." + key, out, source);
+            flatten(kv.second, prefix.empty() ? key : prefix + "." + key, out, source, budget);
         }
     } else if (node.IsScalar() || node.IsNull()) {
+        const std::string value = node.IsNull() ? std::string() : node.Scalar();
+        budget.bytes += prefix.size() + value.size();
+        if (budget.bytes > FlattenBudget::max_bytes)
+            throw ParamError(source + ": more than " + std::to_string(FlattenBudget::max_bytes >> 20) +
+                             " MiB of keys and values once its YAML aliases are expanded");
         // The same key twice (or nested and dotted forms of one key) is an error, not "last wins".
-        if (!out.emplace(prefix, node.IsNull() ? std::string() : node.Scalar()).second)
-            throw ParamError(message(source, prefix, "given more than once"));
+        if (!out.emplace(prefix, value).second) throw ParamError(message(source, prefix, "given more than once"));
     } else {
         throw ParamError(message(source, prefix, "expected a single value, got a list"));
     }
@@ -66,19 +84,13 @@ std::string type_name(KeyType t) {
     return "?";
 }
 
-std::string fmt(double v) {
-    std::ostringstream os;
-    os << v;
-    return os.str();
-}
-
 void check_bounds(const KeySpec& k, double v, const std::string& source) {
     if (k.min && (k.min_exclusive ? !(v > *k.min) : !(v >= *k.min)))
         throw ParamError(message(source, k.path, std::string("must be ") + (k.min_exclusive ? "> " : ">= ") +
-                                                     fmt(*k.min) + " (got " + fmt(v) + ")"));
+                                                     number_text(*k.min) + " (got " + number_text(v) + ")"));
     if (k.max && (k.max_exclusive ? !(v < *k.max) : !(v <= *k.max)))
         throw ParamError(message(source, k.path, std::string("must be ") + (k.max_exclusive ? "< " : "<= ") +
-                                                     fmt(*k.max) + " (got " + fmt(v) + ")"));
+                                                     number_text(*k.max) + " (got " + number_text(v) + ")"));
 }
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
@@ -88,6 +100,12 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
 }
 
 }  // namespace
+
+std::string number_text(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
 
 const KeySpec* Schema::find(const std::string& path) const {
     for (const auto& k : keys)
@@ -100,14 +118,28 @@ std::map<std::string, std::string> flatten_root(const YAML::Node& root, const st
     std::map<std::string, std::string> out;
     if (root.IsNull()) return out;
     if (!root.IsMap()) throw ParamError(source + ": the case file must be a map of keys");
-    flatten(root, "", out, source);
+    FlattenBudget budget;
+    flatten(root, "", out, source, budget);
     return out;
+}
+
+// A case file is a few KiB; a larger one is not read at all.
+constexpr std::uintmax_t max_case_file_bytes = 1u << 20;
+
+void check_size(std::uintmax_t bytes, const std::string& source) {
+    if (bytes > max_case_file_bytes)
+        throw ParamError(source + ": " + std::to_string(bytes) + " bytes, more than the " +
+                         std::to_string(max_case_file_bytes >> 20) + " MiB a case file may have");
 }
 }  // namespace
 
 std::map<std::string, std::string> read_yaml_flat(const std::filesystem::path& file) {
     const std::string source = file.string();
     if (!std::filesystem::is_regular_file(file)) throw ParamError(source + ": no such case file");
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (ec) throw ParamError(source + ": cannot read the case file: " + ec.message());
+    check_size(size, source);
     try {
         return flatten_root(YAML::LoadFile(source), source);
     } catch (const YAML::Exception& ex) {
@@ -116,6 +148,7 @@ std::map<std::string, std::string> read_yaml_flat(const std::filesystem::path& f
 }
 
 std::map<std::string, std::string> read_yaml_text(const std::string& text, const std::string& source) {
+    check_size(text.size(), source);
     try {
         return flatten_root(YAML::Load(text), source);
     } catch (const YAML::Exception& ex) {
@@ -210,6 +243,17 @@ nlohmann::json Params::to_json(const Schema& schema) const {
     return j;
 }
 
+namespace {
+// The allowed values of a key as one readable phrase: its choices, or its bounds.
+std::string allowed(const KeySpec& k) {
+    if (!k.choices.empty()) return join(k.choices, ", ");
+    std::string a;
+    if (k.min) a += std::string(k.min_exclusive ? "> " : ">= ") + number_text(*k.min);
+    if (k.max) a += (a.empty() ? "" : ", ") + std::string(k.max_exclusive ? "< " : "<= ") + number_text(*k.max);
+    return a.empty() ? "any" : a;
+}
+}  // namespace
+
 std::string describe_schema(const Schema& schema) {
     std::ostringstream os;
     os << "Keys of case '" << schema.name << "' (dotted paths; nested YAML maps or --set key=value):\n";
@@ -217,21 +261,13 @@ std::string describe_schema(const Schema& schema) {
         os << "  " << k.path << " (" << type_name(k.type) << ") = "
            << (k.default_value ? (k.default_value->empty() ? "\"\"" : *k.default_value) : "REQUIRED");
         if (!k.choices.empty()) os << "  [" << join(k.choices, " | ") << "]";
+        else if (k.min || k.max) os << "  (" << allowed(k) << ")";
         os << "\n      " << k.doc << "\n";
     }
     return os.str();
 }
 
 namespace {
-
-// The allowed values of a key as one readable phrase: its choices, or its bounds.
-std::string allowed(const KeySpec& k) {
-    if (!k.choices.empty()) return join(k.choices, ", ");
-    std::string a;
-    if (k.min) a += std::string(k.min_exclusive ? "> " : ">= ") + fmt(*k.min);
-    if (k.max) a += (a.empty() ? "" : ", ") + std::string(k.max_exclusive ? "< " : "<= ") + fmt(*k.max);
-    return a.empty() ? "any" : a;
-}
 
 std::string cell(std::string s) {
     std::string out;

@@ -47,9 +47,24 @@ struct Schema {
     const KeySpec* find(const std::string& path) const;
 };
 
+// `text` with every control character escaped (\n, \t, \xNN), so that a message that quotes
+// the user's input (a value, yaml-cpp's report of a bad character) stays one line.
+inline std::string one_line(const std::string& text) {
+    static const char hex[] = "0123456789abcdef";
+    std::string out;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c != 0x7f) out += ch;
+        else if (c == '\n') out += "\\n";
+        else if (c == '\t') out += "\\t";
+        else out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
+    return out;
+}
+
 class ParamError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit ParamError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 class Params {
@@ -85,6 +100,8 @@ void apply_overrides(std::map<std::string, std::string>& raw, const std::vector<
 Params validate(const std::map<std::string, std::string>& raw, const Schema& schema, const std::string& source);
 std::string case_name(const std::map<std::string, std::string>& raw, const std::string& source);
 std::string describe_schema(const Schema& schema);  // for --help
+// The shortest text that reads back as v (0.25, 5e+07, 4294967295): bounds and limits in messages.
+std::string number_text(double v);
 // Every key of the given cases as one Markdown table (`rsph keys --markdown`); shared_only: only
 // the keys every case has alike (the README's table).
 std::string describe_schemas_markdown(const std::vector<const Schema*>& schemas, bool shared_only = false);

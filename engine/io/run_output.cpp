@@ -2,33 +2,32 @@
 
 #include <array>
 #include <cstdio>
-#include <fstream>
-#include <stdexcept>
 #include <string_view>
+#include <utility>
 
 namespace rsph::io {
-
-void write_text_atomic(const std::filesystem::path& file, const std::string& text) {
-    const std::filesystem::path tmp = file.string() + ".tmp";
-    {
-        std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-        if (!os) throw std::runtime_error("cannot write " + tmp.string());
-        os << text;
-        os.flush();
-        if (!os) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw std::runtime_error("cannot write " + tmp.string());
-        }
-    }
-    std::filesystem::rename(tmp, file);
-}
 
 void write_json_atomic(const std::filesystem::path& file, const nlohmann::json& j) {
     write_text_atomic(file, j.dump(2) + "\n");
 }
 
-RunOutput::RunOutput(std::filesystem::path dir) : dir_(std::move(dir)) {}
+void write_summary(const std::filesystem::path& file, const nlohmann::json& summary,
+                   const std::optional<WriteError>& stopped_by) {
+    try {
+        write_json_atomic(file, summary);
+    } catch (const WriteError& e) {
+        if (stopped_by)
+            throw WriteError(stopped_by->file(), stopped_by->reason() + "; " + file.filename().string() +
+                                                     " could not be written either: " + e.reason());
+        if (summary.contains("failure"))
+            throw WriteError(file, e.reason() + " (it would have recorded that the run failed: " +
+                                       summary.at("failure").get<std::string>() + ")");
+        throw;
+    }
+    if (stopped_by) throw *stopped_by;
+}
+
+RunOutput::RunOutput(std::filesystem::path dir, FolderLock lock) : dir_(std::move(dir)), lock_(std::move(lock)) {}
 
 std::string RunOutput::write_snapshot(const SnapshotData& s) {
     char name[64];
@@ -60,22 +59,28 @@ long snapshot_index(const std::string& name) {
 
 RunOutput open_run_output(const std::filesystem::path& dir, const nlohmann::json& restored_outputs, bool continuing) {
     namespace fs = std::filesystem;
-    fs::create_directories(dir);
-    static constexpr std::array<std::string_view, 5> run_files{"snapshots.xmf", "summary.json", "checkpoint.bin",
-                                                               "jet_front.csv", "exact.csv"};
-    const long kept = static_cast<long>(restored_outputs.size());
-    std::vector<fs::path> stale;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        if (!entry.is_regular_file()) continue;
-        const std::string name = entry.path().filename().string();
-        const long index = snapshot_index(name);
-        bool remove = index >= kept;
-        if (!continuing)
-            for (const auto f : run_files) remove = remove || name == f || name == std::string(f) + ".tmp";
-        if (remove) stale.push_back(entry.path());
+    static constexpr std::array<std::string_view, 6> run_files{"snapshots.xmf", "summary.json", "checkpoint.bin",
+                                                               "checkpoint.prev.bin", "jet_front.csv", "exact.csv"};
+    FolderLock lock;
+    try {
+        fs::create_directories(dir);
+        lock = FolderLock(dir);
+        const long kept = static_cast<long>(restored_outputs.size());
+        std::vector<fs::path> stale;
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            if (!entry.is_regular_file()) continue;
+            const std::string name = entry.path().filename().string();
+            const long index = snapshot_index(name);
+            bool remove = index >= kept;
+            if (!continuing)
+                for (const auto f : run_files) remove = remove || name == f || name == std::string(f) + ".tmp";
+            if (remove) stale.push_back(entry.path());
+        }
+        for (const auto& f : stale) fs::remove(f);
+    } catch (const fs::filesystem_error& e) {
+        throw WriteError(e.path1().empty() ? dir : e.path1(), e.code().message());
     }
-    for (const auto& f : stale) fs::remove(f);
-    RunOutput out(dir);
+    RunOutput out(dir, std::move(lock));
     out.restore(restored_outputs);
     return out;
 }

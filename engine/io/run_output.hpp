@@ -1,23 +1,33 @@
 #pragma once
 // A run's output folder: numbered snapshots, the XDMF index beside them, JSON/CSV files, each
-// written atomically (temporary name, then rename).
+// written atomically (temporary name, then rename; a failure is a WriteError, atomic_file.hpp),
+// and locked for the run's life (folder_lock.hpp).
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "io/snapshot.hpp"
 #include "io/xdmf.hpp"
 
 namespace rsph::io {
 
-void write_text_atomic(const std::filesystem::path& file, const std::string& text);
 void write_json_atomic(const std::filesystem::path& file, const nlohmann::json& j);
+
+// Writes a run's summary.json, the last thing a run writes. A run stopped by a write failure
+// (`stopped_by`) records it there (status "failed", the failure) while the disk still has room for
+// that, and the failure is then thrown; where the summary cannot be written either, the thrown
+// message says so and why, and likewise for a run that failed otherwise (summary["failure"]).
+void write_summary(const std::filesystem::path& file, const nlohmann::json& summary,
+                   const std::optional<WriteError>& stopped_by);
 
 class RunOutput {
 public:
-    explicit RunOutput(std::filesystem::path dir);
+    explicit RunOutput(std::filesystem::path dir, FolderLock lock = {});
 
     const std::filesystem::path& dir() const { return dir_; }
     // Writes snapshot_NNNN.h5 and rewrites snapshots.xmf; returns the snapshot's file name.
@@ -39,14 +49,16 @@ public:
 private:
     std::filesystem::path dir_;
     std::vector<XdmfEntry> entries_;
+    FolderLock lock_;  // the folder's, for as long as the run writes into it
 };
 
-// The output folder of a run, created if need be, holding only this run's files: a snapshot that
+// The output folder of a run, created if need be and locked (FolderBusy when another run holds
+// it, before anything in it is touched), holding only this run's files: a snapshot that
 // is not in `restored_outputs` (the series a checkpoint recorded; empty for a fresh run) is
 // removed, so the folder never mixes two runs' snapshots (the last snapshot is always the final
 // state). A fresh run (continuing = false) also removes the previous run's snapshots.xmf,
-// summary.json, checkpoint.bin, jet_front.csv and exact.csv; a continued one keeps them until it
-// rewrites them. Files that rsph does not write are left alone.
+// summary.json, checkpoint.bin, checkpoint.prev.bin, jet_front.csv and exact.csv; a continued one
+// keeps them until it rewrites them. Files that rsph does not write are left alone.
 RunOutput open_run_output(const std::filesystem::path& dir, const nlohmann::json& restored_outputs, bool continuing);
 
 }  // namespace rsph::io

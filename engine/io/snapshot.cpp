@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <cstdlib>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -9,12 +10,16 @@
 #include <system_error>
 #include <utility>
 
+#include "io/atomic_file.hpp"
+
 namespace rsph::io {
 namespace {
 
-// Internal failure; the public functions prefix it with the file name.
+// Internal failure; the public functions prefix it with the file name. `err` is the errno of the
+// system call that failed under HDF5, 0 where none did.
 struct H5Failure : std::runtime_error {
-    using std::runtime_error::runtime_error;
+    H5Failure(const std::string& what, int e = 0) : std::runtime_error(what), err(e) {}
+    int err;
 };
 
 std::string describe(std::string_view what, std::string_view name) {
@@ -27,15 +32,25 @@ std::string describe(std::string_view what, std::string_view name) {
     throw H5Failure(describe(what, name));
 }
 
-// HDF5's own account of the last failed call: its innermost (most specific) message, e.g.
-// "unable to open file: name = '...', errno = 2, error message = 'No such file or directory'".
-std::string hdf5_reason() {
-    std::string reason;
+struct Hdf5Reason {
+    std::string text;  // the innermost (most specific) message, its first line
+    int err = 0;       // the errno it reports, if any
+};
+
+// HDF5's account of the last failed call. Its file drivers put the errno of a failed system call
+// into the message ("file write failed: time = <ctime, with its newline>, filename = ..., errno
+// = 28, error message = 'No space left on device', ..."): that errno is the reason worth stating.
+Hdf5Reason hdf5_reason() {
+    Hdf5Reason reason;
     H5Ewalk2(
         H5E_DEFAULT, H5E_WALK_UPWARD,
         [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
-            auto& r = *static_cast<std::string*>(out);
-            if (r.empty() && e->desc) r = e->desc;
+            auto& r = *static_cast<Hdf5Reason*>(out);
+            if (!e->desc) return 0;
+            const std::string_view desc = e->desc;
+            if (r.text.empty()) r.text = desc.substr(0, desc.find('\n'));
+            if (const auto at = desc.find("errno = "); r.err == 0 && at != std::string_view::npos)
+                r.err = std::atoi(e->desc + at + 8);
             return 0;
         },
         &reason);
@@ -43,17 +58,27 @@ std::string hdf5_reason() {
     return reason;
 }
 
-// For a failed HDF5 call: `what` plus HDF5's reason.
+// For a failed HDF5 call: `what` plus the system's reason where a system call failed, else HDF5's.
 [[noreturn]] void fail_h5(std::string_view what, std::string_view name = {}) {
     std::string msg = describe(what, name);
-    if (const std::string reason = hdf5_reason(); !reason.empty()) msg.append(": ").append(reason);
-    throw H5Failure(msg);
+    const Hdf5Reason reason = hdf5_reason();
+    if (reason.err != 0)
+        msg.append(": ").append(system_reason(reason.err));
+    else if (!reason.text.empty())
+        msg.append(": ").append(reason.text);
+    throw H5Failure(msg, reason.err);
 }
 
 // Failures become exceptions, so HDF5's own stderr dump is only noise.
 void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
-// Owns one HDF5 identifier; `close` is explicit where its failure matters (the file).
+// After a write that failed (a full disk), HDF5 1.10 keeps the file half-closed and crashes
+// closing it again when the process exits (H5F__close_cb under H5_term_library, SIGSEGV). Every
+// file here is closed explicitly, so the library's exit-time clean-up is not needed: it is turned
+// off, before the library's first call initialises it.
+[[maybe_unused]] const bool hdf5_exit_cleanup_off = [] { return H5dont_atexit() >= 0; }();
+
+// Owns one HDF5 identifier; `close` is explicit where its failure matters (a file, a dataset).
 class Handle {
 public:
     using Closer = herr_t (*)(hid_t);
@@ -67,9 +92,9 @@ public:
         if (id_ >= 0) closer_(id_);
     }
     hid_t get() const { return id_; }
-    void close(std::string_view what) {
+    void close(std::string_view what, std::string_view name = {}) {
         const herr_t status = closer_(std::exchange(id_, H5I_INVALID_HID));
-        if (status < 0) fail_h5(what);
+        if (status < 0) fail_h5(what, name);
     }
 
 private:
@@ -128,6 +153,8 @@ void write_dataset(hid_t group, const char* name, hid_t file_type, hid_t mem_typ
     if (rows * cols > 0)
         check(H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
               "cannot write dataset", name);
+    // Closing writes the data HDF5 still buffers: a failure here loses it.
+    set.close("cannot write dataset", name);
 }
 
 void check_sizes(const SnapshotData& d) {
@@ -306,11 +333,17 @@ void write_snapshot(const std::filesystem::path& file, const SnapshotData& data)
         }
         std::error_code ec;
         std::filesystem::rename(tmp, file, ec);
-        if (ec) fail("cannot rename " + tmp.string() + " onto final name: " + ec.message());
-    } catch (const std::exception& e) {
+        if (ec) throw H5Failure("cannot rename " + tmp.string() + " onto it", ec.value());
+    } catch (const H5Failure& e) {
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
-        throw std::runtime_error("rsph::io::write_snapshot(" + file.string() + "): " + e.what());
+        // A failed system call (a full disk) is stated as the system states it; anything else as
+        // the step that failed.
+        throw WriteError(file, e.err != 0 ? system_reason(e.err) : e.what());
+    } catch (...) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw;
     }
 }
 

@@ -44,8 +44,9 @@ struct SnapshotData {
 };
 
 // Writes "<file>.tmp" in the same directory and renames it onto `file`, so the final name only
-// ever holds a complete snapshot. Throws std::runtime_error naming the file on inconsistent
-// array sizes or any HDF5/filesystem failure; the .tmp is removed on failure.
+// ever holds a complete snapshot. Throws WriteError (atomic_file.hpp) naming the file on
+// inconsistent array sizes or any HDF5/filesystem failure, with the system's reason where a
+// system call failed ("No space left on device"); the .tmp is removed on failure.
 void write_snapshot(const std::filesystem::path& file, const SnapshotData& data);
 
 // Reads a file written by write_snapshot (for tests and restarts). Throws std::runtime_error

@@ -1,9 +1,9 @@
 #include "io/xdmf.hpp"
 
 #include <charconv>
-#include <fstream>
-#include <stdexcept>
-#include <system_error>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
 
 namespace rsph::io {
 namespace {
@@ -92,33 +92,18 @@ void write_grid(std::ostream& os, const XdmfEntry& e) {
 }  // namespace
 
 void write_xdmf(const std::filesystem::path& xmf_file, const std::vector<XdmfEntry>& entries) {
-    std::filesystem::path tmp = xmf_file;
-    tmp += ".tmp";
-    try {
-        {
-            std::ofstream os(tmp, std::ios::out | std::ios::trunc);
-            if (!os) throw std::runtime_error("cannot create " + tmp.string());
-            os << "<?xml version=\"1.0\" ?>\n"
-               << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-               << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
-               << "  <Domain>\n"
-               << "    <Grid Name=\"snapshots\" GridType=\"Collection\" "
-                  "CollectionType=\"Temporal\">\n";
-            for (const XdmfEntry& e : entries) write_grid(os, e);
-            os << "    </Grid>\n"
-               << "  </Domain>\n"
-               << "</Xdmf>\n";
-            os.close();
-            if (!os) throw std::runtime_error("cannot write " + tmp.string());
-        }
-        std::error_code ec;
-        std::filesystem::rename(tmp, xmf_file, ec);
-        if (ec) throw std::runtime_error("cannot rename " + tmp.string() + ": " + ec.message());
-    } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw std::runtime_error("rsph::io::write_xdmf(" + xmf_file.string() + "): " + e.what());
-    }
+    std::ostringstream os;
+    os << "<?xml version=\"1.0\" ?>\n"
+       << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+       << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+       << "  <Domain>\n"
+       << "    <Grid Name=\"snapshots\" GridType=\"Collection\" "
+          "CollectionType=\"Temporal\">\n";
+    for (const XdmfEntry& e : entries) write_grid(os, e);
+    os << "    </Grid>\n"
+       << "  </Domain>\n"
+       << "</Xdmf>\n";
+    write_text_atomic(xmf_file, os.str());
 }
 
 }  // namespace rsph::io

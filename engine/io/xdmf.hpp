@@ -17,7 +17,7 @@ struct XdmfEntry {
 };
 
 // Rewrites the whole index (tmp + rename, like write_snapshot), in the order given.
-// Throws std::runtime_error naming the file on failure.
+// Throws WriteError (atomic_file.hpp) naming the file and the system's reason on failure.
 void write_xdmf(const std::filesystem::path& xmf_file, const std::vector<XdmfEntry>& entries);
 
 }  // namespace rsph::io

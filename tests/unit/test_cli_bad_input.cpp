@@ -122,7 +122,7 @@ TEST_CASE("cli: bad case files fail with one line naming the key and the file, a
     struct Bad {
         const char* name;
         std::string text;
-        const char* key;
+        const char* key;  // null: the file as a whole (its size, its aliases)
     };
     const std::vector<Bad> cases = {
         {"unknown_key", test1 + "colour: blue\n", "colour"},
@@ -137,6 +137,23 @@ TEST_CASE("cli: bad case files fail with one line naming the key and the file, a
         {"unknown_scheme", test1 + "scheme: foo\n", "scheme"},
         {"unknown_riemann", test1 + "riemann: godunov\n", "riemann"},
         {"x_interface_outside", with_line(test1, "x_interface:", "x_interface: 0.9"), "x_interface"},
+        // sizes and step counts that would hang or exhaust the machine, refused before any allocation
+        {"mass_5e8_particles", with_line(test1, "mass:", "mass: 1e-9"), "mass"},
+        {"mass_1e-20", with_line(test1, "mass:", "mass: 1e-20"), "mass"},
+        {"mass_subnormal", with_line(test1, "mass:", "mass: 1e-310"), "mass"},
+        {"mass_too_few_particles", with_line(test1, "mass:", "mass: 0.1"), "mass"},
+        {"x_range_1e308", with_line(with_line(test1, "x_min:", "x_min: -1e308"), "x_max:", "x_max: 1e308"), "x_max"},
+        {"h_factor_tiny", test1 + "h_factor: 1e-300\n", "h_factor"},
+        {"h_factor_huge", test1 + "h_factor: 1e6\n", "h_factor"},
+        {"h_max_iterations_wraps", test1 + "h_max_iterations: 4294967296\n", "h_max_iterations"},
+        {"output_interval_tiny", test1 + "output.interval: 1e-300\n", "output.interval"},
+        {"checkpoint_interval_tiny", test1 + "checkpoint.interval: 1e-12\n", "checkpoint.interval"},
+        {"t_end_1e10_steps", with_line(test1, "t_end:", "t_end: 1e10"), "t_end"},
+        {"cfl_above_1", test1 + "cfl: 2\n", "cfl"},
+        {"sample_range_above_1", test1 + "rsph.sample_range: 2\n", "rsph.sample_range"},
+        {"max_particles_exceeded", test1 + "limits.max_particles: 10\n", "mass"},
+        {"max_memory_exceeded", test1 + "limits.max_memory: 1000\n", "mass"},
+        {"max_particles_beyond_indexing", test1 + "limits.max_particles: 1e10\n", "limits.max_particles"},
     };
     TempDir tmp;
     auto check_refused = [&](const Bad& c) {
@@ -144,14 +161,14 @@ TEST_CASE("cli: bad case files fail with one line naming the key and the file, a
         const fs::path file = tmp.path / (std::string(c.name) + ".yaml");
         const fs::path out = tmp.path / (std::string("out_") + c.name);
         write(file, c.text);
-        const Result r = run_rsph(tmp.path, "run '" + file.string() + "' --out '" + out.string() + "' --quiet --threads 2");
+        const Result r = run_rsph(tmp.path, "run '" + file.string() + "' --out '" + out.string() + "' --quiet --threads 1");
         CAPTURE(r.err);
-        CHECK(r.code != 0);
+        CHECK(r.code == 2);
         const auto lines = lines_of(r.err);
         CHECK(lines.size() == 1);
         if (!lines.empty()) {
             CHECK(lines[0].find(file.string()) != std::string::npos);
-            CHECK(lines[0].find(quoted(c.key)) != std::string::npos);
+            if (c.key) CHECK(lines[0].find(quoted(c.key)) != std::string::npos);
         }
         CHECK_FALSE(fs::exists(out));
     };
@@ -167,8 +184,13 @@ TEST_CASE("cli: bad case files fail with one line naming the key and the file, a
         {"jet_ambient_p_zero", with_line(jet, "ambient:", "ambient: {p: 0, T: 273.0}"), "ambient.p"},
         {"jet_box_wrong_type", with_line(jet, "box:", "box: {x: wide, y: 64.0, z: 192.0}"), "box.x"},
         {"jet_unknown_scheme", with_line(jet, "scheme:", "scheme: godunov"), "scheme"},
+        {"jet_spacing_0.01", with_line(jet, "spacing:", "spacing: 0.01"), "spacing"},
+        {"jet_box_x_wraps_int", with_line(jet, "box:", "box: {x: 17179869184, y: 64.0, z: 192.0}"), "spacing"},
     };
     for (const auto& c : jet_cases) check_refused(c);
+    // the file itself: map aliases that flatten to 2^40 keys, and over 1 MiB
+    check_refused({"alias_bomb", slurp(fs::path(RSPH_SOURCE_DIR) / "tests" / "unit" / "alias_bomb.yaml"), nullptr});
+    check_refused({"over_1_MiB", test1 + "# " + std::string(1 << 20, 'x') + "\n", nullptr});
     // --set is validated the same way, and the default output folder is not created either
     write(tmp.path / "good.yaml", test1);
     const Result r = run_rsph(tmp.path, "run good.yaml --set left.density=1 --quiet");
@@ -189,7 +211,7 @@ TEST_CASE("cli: a tiny good case writes the whole output folder") {
     const fs::path file = tmp.path / "tiny.yaml";
     const fs::path out = tmp.path / "result";
     write(file, test1);
-    const Result r = run_rsph(tmp.path, "run '" + file.string() + "' --out '" + out.string() + "' --quiet --threads 2");
+    const Result r = run_rsph(tmp.path, "run '" + file.string() + "' --out '" + out.string() + "' --quiet --threads 1");
     CAPTURE(r.err);
     CAPTURE(r.out);
     REQUIRE(r.code == 0);
@@ -239,10 +261,53 @@ TEST_CASE("cli: --help lists every key with its default") {
         }
         CHECK(text.find("  rsph.sample_range (a number) = 0.6") != std::string::npos);
         CHECK(text.find("  sph.alpha (a number) = 1.0") != std::string::npos);
-        CHECK(text.find("  h_factor (a number) = 0.9") != std::string::npos);
+        CHECK(text.find("  h_factor (a number) = 0.9  (>= 0.6, <= 3)") != std::string::npos);  // with its range
+        CHECK(text.find("  limits.max_particles (a number) = 5e7  (>= 8, <= 4294967295)") != std::string::npos);
         CHECK(text.find("  left.rho (a number) = REQUIRED") != std::string::npos);
     }
     CHECK_FALSE(fs::exists(tmp.path / "out"));
+}
+
+// Command-line errors: exit 2 and one line that states the range readably, as for case files;
+// counts in scientific notation are accepted; --threads beyond the hardware is cut to it, with a note.
+TEST_CASE("cli: bad command lines exit 2 with one line; counts may be written 4e7; --threads is cut to the hardware") {
+    TempDir tmp;
+    write(tmp.path / "tiny.yaml", test1);
+    struct Bad {
+        const char* args;
+        const char* says;  // the whole line, or its start
+    };
+    for (const Bad& c : {Bad{"run tiny.yaml --threads -1", "rsph: error: --threads: expected a whole number >= 0, got '-1'"},
+                         Bad{"run tiny.yaml --threads abc", "rsph: error: --threads: expected a whole number >= 0, got 'abc'"},
+                         Bad{"run tiny.yaml --progress-every 0.5", "rsph: error: --progress-every: expected a whole number from 1 to "},
+                         Bad{"run tiny.yaml --frobnicate", "rsph: error: The following argument was not expected: --frobnicate"},
+                         Bad{"", "rsph: error: A subcommand is required"},
+                         Bad{"converge tiny.yaml --levels 20", "rsph: error: --levels: expected a whole number from 2 to 12, got '20'"},
+                         Bad{"converge tiny.yaml --mass -1", "rsph: error: --mass: expected a number > 0, got '-1'"},
+                         Bad{"bench --dim 4", "rsph: error: --dim: expected a whole number from 1 to 3, got '4'"},
+                         Bad{"bench --n 1e400", "rsph: error: --n: expected a whole number from 1 to 4294967295, got '1e400'"},
+                         Bad{"bench --n 4e9 --dim 1", "rsph: error: --n 4e+09: 4e+09 particles need about "},
+                         Bad{"bench --steps 0", "rsph: error: --steps: expected a whole number from 1 to "},
+                         Bad{"bench --scheme foo --n 100", "rsph: error: --scheme: unknown scheme 'foo'"}}) {
+        CAPTURE(c.args);
+        const Result r = run_rsph(tmp.path, c.args);
+        CAPTURE(r.err);
+        CHECK(r.code == 2);
+        const auto lines = lines_of(r.err);
+        REQUIRE(lines.size() == 1);
+        CHECK(lines[0].rfind(c.says, 0) == 0);
+    }
+    CHECK_FALSE(fs::exists(tmp.path / "out"));
+    const Result bench = run_rsph(tmp.path, "bench --dim 1 --n 1e3 --steps 1e0 --threads 1");
+    CAPTURE(bench.err);
+    CHECK(bench.code == 0);
+    CHECK(nlohmann::json::parse(bench.out).at("particles") == 1000);
+    const Result many = run_rsph(tmp.path, "run tiny.yaml --quiet --threads 1e5 --out result");
+    CHECK(many.code == 0);
+    const auto note = lines_of(many.err);
+    REQUIRE(note.size() == 1);
+    CHECK(note[0].rfind("rsph: note: --threads 100000: this machine runs ", 0) == 0);
+    CHECK(nlohmann::json::parse(slurp(tmp.path / "result" / "summary.json")).at("threads").get<int>() < 100000);
 }
 
 TEST_CASE("cli: --version names the version and the build; keys prints the schema; converge refuses a case it cannot score") {
@@ -293,6 +358,7 @@ output.interval: 0.02
     CHECK(err[0].find("state turned non-physical at step ") != std::string::npos);
     CHECK(err[0].find("particle id ") != std::string::npos);
     CHECK(err[0].find("e = -") != std::string::npos);
+    CHECK(err.back() == "rsph: the last good snapshot, snapshot_0002.h5, is kept in " + out.string());
     // t = 0, 0.02 and 0.04 were written before the failure at t ~ 0.058; nothing after, nothing temporary
     for (const char* s : {"snapshot_0000.h5", "snapshot_0001.h5", "snapshot_0002.h5"})
         CHECK(fs::is_regular_file(out / s));

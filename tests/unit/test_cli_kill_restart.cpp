@@ -1,6 +1,7 @@
 // A free-jet run killed with SIGKILL keeps a complete checkpoint (it is written under a temporary
 // name and renamed) and `rsph run --restart DIR` finishes it; its summary.json has the whole run's
-// counters, jet fronts and stage times; cases/free_jet_status.py reports both states.
+// counters, jet fronts and stage times; cases/free_jet_status.py reports both states; --restart of
+// the finished run says that there is nothing to do.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -91,6 +92,17 @@ TEST_CASE("cli: SIGKILL loses at most one checkpoint interval; --restart complet
     CHECK(done.find("rsph      done: t = 0.05 s") != std::string::npos);
     CHECK(done.find("| t [s] | rsph |") != std::string::npos);  // the fronts so far, one row per output time
     CHECK(done.find("| 0.05 | ") != std::string::npos);
+    // once more: the run is at t_end already, which it says in one line, and nothing is rewritten
+    const auto summary_before = j;
+    const std::string again = bin + " run " + kase + keys + " --restart " + (dir / "rsph").string() + " > " +
+                              (dir / "log3").string() + " 2>&1";
+    CHECK(std::system(again.c_str()) == 0);
+    std::ifstream log3(dir / "log3");
+    const std::string said(std::istreambuf_iterator<char>(log3), {});
+    CHECK(said == "rsph: " + (dir / "rsph").string() + ": the run there already reached t_end = 0.05 (checkpoint.bin); "
+                                                       "nothing to do\n");
+    std::ifstream sj2(dir / "rsph" / "summary.json");
+    CHECK(nlohmann::json::parse(sj2) == summary_before);
     // a record of an earlier stage (no checkpoint) seen against a later end time
     fs::remove(dir / "rsph" / "checkpoint.bin");
     const std::string staged = comparison_status(dir, "0.1");

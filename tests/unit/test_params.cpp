@@ -3,6 +3,8 @@
 // shock_tube_from_params; to_json gives typed values.
 #include <doctest/doctest.h>
 
+#include <chrono>
+#include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -267,4 +269,93 @@ TEST_CASE("params: the Markdown key table has one row per key, shared keys once,
                  "| `mass` | a | required | > 0 | particle mass |\n");
     CHECK(io::describe_schemas_markdown({&a, &b}, true) ==
           "| key | case | default | allowed | meaning |\n|---|---|---|---|---|\n| `cfl` | all | 0.25 | > 0, <= 1 | x \\| y |\n");
+}
+
+TEST_CASE("params: ranges refuse what would hang or wrap, integers before they are narrowed") {
+    struct Bad {
+        const char* set;
+        const char* key;
+        const char* says;
+    };
+    for (const Bad& c : {Bad{"h_factor=1e6", "h_factor", "must be <= 3"}, Bad{"h_factor=1e-300", "h_factor", "must be >= 0.6"},
+                         Bad{"h_max_iterations=4294967296", "h_max_iterations", "must be <= 1000 (got 4294967296)"},
+                         Bad{"h_max_iterations=99999999999999999999", "h_max_iterations", "expected an integer"},
+                         Bad{"rsph.sample_range=1.5", "rsph.sample_range", "must be <= 1"},
+                         Bad{"cfl=0", "cfl", "must be > 0"}, Bad{"gamma=11", "gamma", "must be <= 10"},
+                         Bad{"h_tolerance=0.5", "h_tolerance", "must be <= 0.1"}, Bad{"sph.alpha=100", "sph.alpha", "must be <= 10"},
+                         Bad{"sph.eta=2", "sph.eta", "must be <= 1"}, Bad{"output.interval=-1", "output.interval", "must be >= 0"},
+                         Bad{"limits.max_particles=5e9", "limits.max_particles", "must be <= 4294967295"},
+                         Bad{"x_max=inf", "x_max", "expected a number"}}) {
+        CAPTURE(c.set);
+        const std::string msg = error_of(test1, {c.set});
+        check_names(msg, c.key);
+        CHECK(msg.find(c.says) != std::string::npos);
+    }
+    // the ends of the ranges are allowed
+    for (const char* set : {"h_factor=0.6", "h_factor=3", "h_max_iterations=1000", "cfl=1", "rsph.sample_range=0"}) {
+        CAPTURE(set);
+        CHECK_NOTHROW(parse(test1, {set}));
+    }
+}
+
+TEST_CASE("params: the numerical keys have a range, and --help and the key table state it") {
+    for (const char* path : {"gamma", "cfl", "h_factor", "h_tolerance", "h_max_iterations", "sph.alpha", "sph.beta", "sph.eta",
+                             "rsph.sample_range", "limits.max_particles"}) {
+        CAPTURE(path);
+        const io::KeySpec* k = shock_tube_schema().find(path);
+        REQUIRE(k);
+        CHECK(k->min);
+        CHECK(k->max);
+    }
+    const std::string help = io::describe_schema(shock_tube_schema());
+    CHECK(help.find("  h_factor (a number) = 0.9  (>= 0.6, <= 3)\n") != std::string::npos);
+    CHECK(help.find("  h_max_iterations (an integer) = 60  (>= 1, <= 1000)\n") != std::string::npos);
+    CHECK(help.find("  limits.max_particles (a number) = 5e7  (>= 8, <= 4294967295)\n") != std::string::npos);
+    const std::string table = io::describe_schemas_markdown({&shock_tube_schema()});
+    CHECK(table.find("| `h_factor` | all | 0.9 | >= 0.6, <= 3 |") != std::string::npos);
+}
+
+TEST_CASE("params: the parser refuses an alias bomb at once, and files over 1 MiB") {
+    // 41 levels of maps aliasing the level below twice: 1.1 KB that flattens to 2^40 keys
+    const std::filesystem::path bomb = std::filesystem::path(RSPH_SOURCE_DIR) / "tests" / "unit" / "alias_bomb.yaml";
+    CHECK(std::filesystem::file_size(bomb) < 1400);  // with its two comment lines
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string msg;
+    try {
+        io::read_yaml_flat(bomb);
+    } catch (const ParamError& e) {
+        msg = e.what();
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(msg == bomb.string() + ": more than 100000 keys and values once its YAML aliases are expanded");
+    CHECK(seconds < 0.5);
+    // a long value repeated through aliases: the flattened text is bounded too
+    std::string wide = "case: shock_tube\nbase: &b {k: " + std::string(200000, 'v') + "}\n";
+    for (int i = 0; i < 40; ++i) {
+        wide += 'c';
+        wide += std::to_string(i);
+        wide += ": *b\n";
+    }
+    CHECK(error_of(wide).find("more than 4 MiB of keys and values once its YAML aliases are expanded") != std::string::npos);
+    // an anchor and an alias as a case file might use them are read as before
+    std::string twin = with_line("left:", "left: &s {rho: 1.0, p: 1.0, v: 0}");
+    const std::string right = "right: {rho: 0.25, p: 0.1795, v: 0}";
+    twin.replace(twin.find(right), right.size(), "right: *s");
+    const auto p = parse(twin);
+    CHECK(p.real("right.rho") == 1.0);
+    CHECK(p.real("right.p") == 1.0);
+    // a file over 1 MiB is not read
+    const std::string big = test1 + "# " + std::string(1 << 20, 'x') + "\n";
+    CHECK(error_of(big).find("bytes, more than the 1 MiB a case file may have") != std::string::npos);
+}
+
+TEST_CASE("params: a message that quotes control characters of the input stays one line") {
+    CHECK(std::string(ParamError("f.yaml: bad 'a\nb\tc\x01'").what()) == "f.yaml: bad 'a\\nb\\tc\\x01'");
+    CHECK_THROWS_WITH_AS(io::params_from_text(std::string("ls\0\n", 4), source, {}, schema_for),
+                         doctest::Contains("not valid YAML"), ParamError);
+    try {
+        io::params_from_text(std::string("ls\0\n", 4), source, {}, schema_for);
+    } catch (const ParamError& e) {
+        CHECK(std::string(e.what()).find('\n') == std::string::npos);
+    }
 }

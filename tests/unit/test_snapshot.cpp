@@ -398,7 +398,9 @@ TEST_CASE("a run's output folder holds only that run's files") {
         for (const auto& f : foreign) touch(f);
         const RunOutput out = open_run_output(t.path, nlohmann::json::array(), false);
         CHECK(out.entries().empty());
-        CHECK(names() == sorted(foreign));
+        std::vector<std::string> kept = foreign;
+        kept.push_back(FolderLock::file_name);  // the folder's lock (test_folder_lock.cpp)
+        CHECK(names() == sorted(kept));
     }
     SUBCASE("a continued run keeps its checkpoint's series and drops the snapshots after it") {
         for (const auto& f : previous) touch(f);
@@ -410,7 +412,7 @@ TEST_CASE("a run's output folder holds only that run's files") {
         CHECK(out.entries().size() == 2);
         std::vector<std::string> kept = foreign;
         for (const char* f : {"snapshot_0000.h5", "snapshot_0001.h5", "snapshots.xmf", "summary.json", "checkpoint.bin",
-                              "jet_front.csv", "exact.csv", "summary.json.tmp"})
+                              "jet_front.csv", "exact.csv", "summary.json.tmp", FolderLock::file_name})
             kept.push_back(f);
         CHECK(names() == sorted(kept));
     }

@@ -13,6 +13,7 @@
 
 #include <tbb/global_control.h>
 
+#include "../unit/checkpoint_files.hpp"
 #include "cases/free_jet_case.hpp"
 #include "cases/free_jet_run.hpp"
 
@@ -125,10 +126,12 @@ TEST_CASE("free jet: a run continued from its checkpoint is bitwise the uninterr
     CHECK(a.removed == b.removed);
     CHECK(a.entered == b.entered);
     CHECK(a.not_refilled == b.not_refilled);
+    CHECK(a.timers.neighbour_rebuilds == b.timers.neighbour_rebuilds);  // the straight run rebuilds at the checkpoint too
     REQUIRE(a.front.size() == b.front.size());
     for (std::size_t k = 0; k < a.front.size(); ++k) CHECK(a.front[k].front == b.front[k].front);
     // both folders hold the same snapshot series
     for (const char* f : {"snapshot_0004.h5", "jet_front.csv"}) CHECK(fs::exists(dir / "continued" / f));
+    CHECK(rsph::test::same_run(dir / "straight", dir / "continued"));  // summary results included
     // a changed key other than t_end is refused
     rsph::FreeJetOptions bad = cont;
     CHECK_THROWS_AS(rsph::run_free_jet(jet_params({"checkpoint.interval=0.01", "output.interval=0.005", "t_end=0.03",

@@ -1,17 +1,16 @@
 // A shock tube continued from its checkpoint (rsph run --restart) is bitwise the run that never
 // stopped: particles, snapshot series, L1 errors, the conserved totals of t = 0 and the stage
-// counters of the whole run; a changed key other than t_end is refused. A checkpoint written by
-// another build is continued with a note.
+// counters of the whole run (bench/compare_snapshots.py finds the folders the same); a changed key
+// other than t_end is refused. A checkpoint written by another build is continued with a note.
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <unistd.h>
 
+#include "../unit/checkpoint_files.hpp"
 #include "io/build_id.hpp"
 #include "io/params.hpp"
 #include "run_case.hpp"
@@ -50,13 +49,16 @@ TEST_CASE("shock tube: a run continued from its checkpoint is bitwise the uninte
         CHECK(a.l1.rho == b.l1.rho);
         CHECK(a.start.energy == b.start.energy);
         CHECK(a.end.energy == b.end.energy);
-        // the counters cover the whole run: one pair-force stage per step, and the rebuilds of
-        // both parts (plus the one a continued run starts with)
-        const auto forces = static_cast<int>(rsph::Stage::pair_forces);
-        CHECK(a.timers.calls[forces] == b.timers.calls[forces]);
-        CHECK(a.timers.neighbour_rebuilds >= b.timers.neighbour_rebuilds);
-        CHECK(a.timers.neighbour_rebuilds <= b.timers.neighbour_rebuilds + 1);
+        // the counters cover the whole run and equal the straight run's: the stages, the
+        // neighbour rebuilds (the straight run rebuilds where a continued one must, at the
+        // checkpoint) and the density stage's re-queries
+        for (int s = 0; s < static_cast<int>(rsph::Stage::count); ++s) CHECK(a.timers.calls[s] == b.timers.calls[s]);
+        CHECK(a.timers.neighbour_rebuilds == b.timers.neighbour_rebuilds);
+        CHECK(a.density.requeried == b.density.requeried);
+        CHECK(a.density.evaluations == b.density.evaluations);
         CHECK(fs::exists(dir / "continued" / "snapshot_0008.h5"));  // the series goes on: 0, 0.025, ..., 0.2
+        // the project's own comparison finds the two folders the same, summary results included
+        CHECK(rsph::test::same_run(dir / "straight", dir / "continued"));
         CHECK_THROWS_AS(rsph::run_shock_tube(case_params("shock_tube_test1.yaml", {scheme, "checkpoint.interval=0.05",
                                                                                    "output.interval=0.025", "t_end=0.3", "cfl=0.2"}),
                                              cont),
@@ -87,22 +89,18 @@ TEST_CASE("shock tube: continuing another build's checkpoint says that it is not
         return err.str();
     };
     const fs::path ckpt = dir / "checkpoint.bin";
-    std::string bytes;
-    {
-        std::ifstream in(ckpt, std::ios::binary);
-        bytes.assign(std::istreambuf_iterator<char>(in), {});
-    }
     const std::string& id = rsph::io::build_id();
-    const auto at = bytes.find("\"build_id\":\"" + id + "\"");
-    REQUIRE(at != std::string::npos);  // the header names this build
+    const std::string first_checkpoint = rsph::test::file_bytes(ckpt);
+    CHECK(nlohmann::json::parse(rsph::test::split_checkpoint(first_checkpoint).header).at("build_id") == id);  // names this build
     CHECK(continued().find("was written by build") == std::string::npos);
 
-    // the same checkpoint as if another build had written it (an ID of the same length)
-    bytes.replace(bytes.find(id, at), id.size(), std::string(id.size(), id[0] == '0' ? '1' : '0'));
-    std::ofstream(ckpt, std::ios::binary | std::ios::trunc) << bytes;
+    // the same checkpoint as if another build had written it (its header sealed again)
+    const std::string other(id.size(), id[0] == '0' ? '1' : '0');
+    rsph::test::put_bytes(ckpt, first_checkpoint);
+    rsph::test::reseal_header(ckpt, [&](nlohmann::json& h) { h["build_id"] = other; });
     const std::string note = continued();
     CAPTURE(note);
-    CHECK(note.find("was written by build " + std::string(id.size(), id[0] == '0' ? '1' : '0')) != std::string::npos);
+    CHECK(note.find("was written by build " + other) != std::string::npos);
     CHECK(note.find("this is build " + id) != std::string::npos);
     fs::remove_all(dir);
 }

@@ -1,0 +1,44 @@
+# 41 levels of maps, each aliasing the level below twice: 1.1 KB that flattens to 2^40 keys.
+# The case parser must refuse it at once (tests/unit/test_params.cpp, test_cli_bad_input.cpp).
+case: shock_tube
+a0: &a0 {x: 1, y: 1}
+a1: &a1 {x: *a0, y: *a0}
+a2: &a2 {x: *a1, y: *a1}
+a3: &a3 {x: *a2, y: *a2}
+a4: &a4 {x: *a3, y: *a3}
+a5: &a5 {x: *a4, y: *a4}
+a6: &a6 {x: *a5, y: *a5}
+a7: &a7 {x: *a6, y: *a6}
+a8: &a8 {x: *a7, y: *a7}
+a9: &a9 {x: *a8, y: *a8}
+a10: &a10 {x: *a9, y: *a9}
+a11: &a11 {x: *a10, y: *a10}
+a12: &a12 {x: *a11, y: *a11}
+a13: &a13 {x: *a12, y: *a12}
+a14: &a14 {x: *a13, y: *a13}
+a15: &a15 {x: *a14, y: *a14}
+a16: &a16 {x: *a15, y: *a15}
+a17: &a17 {x: *a16, y: *a16}
+a18: &a18 {x: *a17, y: *a17}
+a19: &a19 {x: *a18, y: *a18}
+a20: &a20 {x: *a19, y: *a19}
+a21: &a21 {x: *a20, y: *a20}
+a22: &a22 {x: *a21, y: *a21}
+a23: &a23 {x: *a22, y: *a22}
+a24: &a24 {x: *a23, y: *a23}
+a25: &a25 {x: *a24, y: *a24}
+a26: &a26 {x: *a25, y: *a25}
+a27: &a27 {x: *a26, y: *a26}
+a28: &a28 {x: *a27, y: *a27}
+a29: &a29 {x: *a28, y: *a28}
+a30: &a30 {x: *a29, y: *a29}
+a31: &a31 {x: *a30, y: *a30}
+a32: &a32 {x: *a31, y: *a31}
+a33: &a33 {x: *a32, y: *a32}
+a34: &a34 {x: *a33, y: *a33}
+a35: &a35 {x: *a34, y: *a34}
+a36: &a36 {x: *a35, y: *a35}
+a37: &a37 {x: *a36, y: *a36}
+a38: &a38 {x: *a37, y: *a37}
+a39: &a39 {x: *a38, y: *a38}
+a40: &a40 {x: *a39, y: *a39}
