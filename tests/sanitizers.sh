@@ -4,14 +4,16 @@
 #   bash tests/sanitizers.sh [asan|tsan|all]      (default: all)
 #
 # asan: ASan + UBSan build in build-asan; tsan: TSan build in build-tsan (without the AVX2 clones,
-# see CMakeLists.txt). Each builds rsph, the unit and validation test binaries and the fuzz harness
-# (-O1 -g, assertions on), then runs the unit tests whole, the validation cases of VALIDATION_FILTER
-# below, a few rsph runs on 2 threads (a 1D tube to t = 0.1 with a checkpoint, continued with
-# --restart to t = 0.2; the small 3D free jet)
-# and, under ASan, each fuzz target for a short budget. Any sanitizer report fails the run: every
-# report is written to build-*/sanitizer-reports/ (so that one from an rsph that a test starts,
-# and whose exit status the test expects to be non-zero, is not lost), and the script prints them
-# and exits 1 if there is any. The suppressions, each with its reason, are in tests/sanitizers/.
+# see CMakeLists.txt, and with an instrumented libtbb, see below). Each builds rsph, the unit and
+# validation test binaries and the fuzz harness (-O1 -g, assertions on), then runs the unit tests
+# whole, the validation cases of VALIDATION_FILTER, a few rsph runs on 2 threads (a 1D tube to
+# t = 0.1 with a checkpoint, continued with --restart to t = 0.2; the small 3D free jet) and, under
+# ASan, each fuzz target for 300 inputs after its regression inputs. Any sanitizer report fails
+# the run: every report is written to build-*/sanitizer-reports/ (so that one from an rsph that a
+# test starts, and whose exit status the test expects to be non-zero, is not lost), and the script
+# prints them and exits 1 if there is any. The suppressions, each with its reason, are in
+# tests/sanitizers/. Run it after tests/setup.sh (the packages); on 2 cores from scratch it takes
+# about half an hour, most of it compiling.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 mode="${1:-all}"
@@ -19,9 +21,10 @@ case "$mode" in asan | tsan | all) ;; *) echo "usage: tests/sanitizers.sh [asan|
 jobs="$(nproc)"
 supp="$root/tests/sanitizers"
 
-# The validation cases that finish in seconds under the sanitizers (doctest's -tc filter); the
-# long runs (Table 1 at full resolution, the free jet to 0.4 s) stay with the plain build's suite.
-VALIDATION_FILTER="${VALIDATION_FILTER:-*restart*,*scheme*,*wall*,*outlet*,*multi*}"
+# The validation cases that take seconds to half a minute each under ASan (doctest's -tc filter,
+# test case names); the long ones (Table 1, Test 1's comparison, the 3D free jet cases: up to 5
+# minutes each under ASan) stay with the plain build's suite, and the free jet runs below instead.
+VALIDATION_FILTER="${VALIDATION_FILTER:-2D*,periodic tube*,Galilean*,bitwise identical*,results do not depend*,the h-rho*,shock tube:*,wall:*,outlets: gas at rest*,outlets: gas crossing*}"
 
 failed=0
 seconds() { date +%s; }
@@ -56,11 +59,11 @@ suite() {  # suite() DIR: the subset, with the sanitizer options already exporte
   rm -rf "$out" "$reports"
   mkdir -p "$out" "$reports" "$log_dir"
   run unit_tests "$dir/tests/rsph_unit_tests"
-  run validation_tests "$dir/tests/rsph_validation_tests" -tc="$VALIDATION_FILTER"
+  run validation_tests "$dir/tests/rsph_validation_tests" -tc="$VALIDATION_FILTER" --duration=true
   run tube "$dir/rsph" run "$root/cases/shock_tube_test2.yaml" --quiet --threads 2 --out "$out/tube" \
     --set t_end=0.1 --set checkpoint.interval=0.05
   run tube_restart "$dir/rsph" run "$root/cases/shock_tube_test2.yaml" --quiet --threads 2 --restart "$out/tube" \
-    --set t_end=0.2
+    --set t_end=0.2 --set checkpoint.interval=0.05
   run free_jet "$dir/rsph" run "$root/cases/free_jet_small.yaml" --quiet --threads 2 --out "$out/free_jet" \
     --set t_end=0.01 --set output.interval=0.005
 }
@@ -91,7 +94,6 @@ if [[ "$mode" == asan || "$mode" == all ]]; then
   # would without ASan, so that the code's own handling of it is what runs.
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:allocator_may_return_null=1:strict_init_order=1:log_path=$reports/asan"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp:log_path=$reports/ubsan"
-  export LSAN_OPTIONS="suppressions=$supp/lsan.supp"
   suite "$dir"
   for target in yaml checkpoint checkpoint_sealed snapshot; do
     run "fuzz_$target" "$dir/tests/rsph_fuzz" "$target" --inputs 300 --seconds 120 --seed 2 \
@@ -99,7 +101,7 @@ if [[ "$mode" == asan || "$mode" == all ]]; then
       --replay "$root/tests/fuzz/regressions/$target" --crash-dir "$dir/fuzz-crashes/$target"
   done
   check_reports asan
-  unset ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS
+  unset ASAN_OPTIONS UBSAN_OPTIONS
   echo "sanitizers: asan took $(($(seconds) - t_asan)) s"
 fi
 

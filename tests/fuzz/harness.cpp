@@ -155,7 +155,12 @@ Outcome run_child(const Options& opt, const Bytes& input) {
         else
             o.verdict = "exit status " + std::to_string(WEXITSTATUS(status)) + " (a sanitizer report?)";
     }
-    if (!o.pass) o.log = read_text(log_file);
+    if (!o.pass) {
+        o.log = read_text(log_file);
+        // A sanitizer's one-line summary names the kind of error: part of the failure's class.
+        if (const std::size_t at = o.log.find("SUMMARY: "); at != std::string::npos && o.verdict.rfind("exit", 0) == 0)
+            o.verdict += ": " + o.log.substr(at + 9, o.log.find('\n', at) - at - 9);
+    }
     return o;
 }
 

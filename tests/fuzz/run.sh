@@ -2,7 +2,7 @@
 # A longer fuzz run of one target by hand:
 #
 #   bash tests/fuzz/run.sh TARGET SECONDS               the mutation harness, build/ (g++, Release)
-#   bash tests/fuzz/run.sh TARGET SECONDS --libfuzzer   libFuzzer, build-fuzz (clang, ASan + UBSan)
+#   bash tests/fuzz/run.sh TARGET SECONDS --libfuzzer   libFuzzer, build-fuzz/clang (clang, ASan + UBSan)
 #
 # TARGET: yaml, checkpoint or snapshot. SEED=K picks the harness's seed (default: from the clock,
 # printed, so that a run can be repeated). Failures land in out/fuzz/TARGET/ (one input per
@@ -35,7 +35,7 @@ if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux
   echo "fuzz: libFuzzer needs clang and libclang-rt-14-dev: RSPH_FUZZ=1 bash tests/setup.sh" >&2
   exit 2
 fi
-build="$root/build-fuzz"
+build="$root/build-fuzz/clang"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRSPH_FUZZ=ON \
   -DRSPH_SANITIZE=address,undefined -DRSPH_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target "rsph_libfuzzer_$target" rsph_fuzz >/dev/null
