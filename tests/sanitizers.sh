@@ -95,10 +95,27 @@ if [[ "$mode" == asan || "$mode" == all ]]; then
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:allocator_may_return_null=1:strict_init_order=1:log_path=$reports/asan"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp:log_path=$reports/ubsan"
   suite "$dir"
+  # Snapshot regressions in the HDF5 1.8 file format (superblock version 0 or 1: metadata without
+  # checksums) reach libhdf5 1.10.8's attribute decoder, which reads past its buffer on them
+  # (docs/reliability.md, known limitations); rsph writes the checksummed 1.10 format, whose
+  # damage libhdf5 refuses before decoding. Under ASan only the regressions in that format are
+  # replayed; the plain build's fuzz_smoke_snapshot replays all of them.
+  checksummed="$dir/fuzz-regressions-checksummed"
+  rm -rf "$checksummed"
+  mkdir -p "$checksummed"
+  for f in "$root"/tests/fuzz/regressions/snapshot/*; do
+    if [[ "$(od -An -tu1 -j8 -N1 "$f" | tr -d ' ')" -ge 2 ]]; then
+      cp "$f" "$checksummed/"
+    else
+      echo "sanitizers: fuzz_snapshot: not replayed under ASan (HDF5 1.8 format): $(basename "$f")"
+    fi
+  done
   for target in yaml checkpoint checkpoint_sealed snapshot; do
+    replay="$root/tests/fuzz/regressions/$target"
+    [[ "$target" == snapshot ]] && replay="$checksummed"
     run "fuzz_$target" "$dir/tests/rsph_fuzz" "$target" --inputs 300 --seconds 120 --seed 2 \
       --corpus "$root/tests/fuzz/corpus/$target" --corpus "$root/cases" --corpus "$dir/sanitizer-runs/tube" \
-      --replay "$root/tests/fuzz/regressions/$target" --crash-dir "$dir/fuzz-crashes/$target"
+      --replay "$replay" --crash-dir "$dir/fuzz-crashes/$target"
   done
   check_reports asan
   unset ASAN_OPTIONS UBSAN_OPTIONS

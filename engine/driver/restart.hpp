@@ -70,16 +70,16 @@ nlohmann::json restore_from(Context& ctx, const std::filesystem::path& file, con
     const std::uint64_t step = h.count("step");
     // a checkpoint follows a step: time and step are those after it, dt its length
     if (!(time > 0.0) || step == 0)
-        h.fail("its time " + io::shortest_text(time) + " and step " + std::to_string(step) +
+        h.fail("its time " + io::number_text(time) + " and step " + std::to_string(step) +
                " are not those after a step");
-    if (!(dt > 0.0)) h.fail("its time step dt = " + io::shortest_text(dt) + " is not positive");
+    if (!(dt > 0.0)) h.fail("its time step dt = " + io::number_text(dt) + " is not positive");
     io::require_same_keys_but_t_end(params, schema, h.object("parameters"), dir);
     const double t_end = params.real("t_end");
     if (time > t_end)
-        throw io::ParamError(file.string() + ": it is at t = " + io::shortest_text(time) +
-                             ", beyond this run's t_end = " + io::shortest_text(t_end));
+        throw io::ParamError(file.string() + ": it is at t = " + io::number_text(time) +
+                             ", beyond this run's t_end = " + io::number_text(t_end));
     if (time == t_end)
-        throw RunAlreadyComplete(dir.string() + ": the run there already reached t_end = " + io::shortest_text(t_end) +
+        throw RunAlreadyComplete(dir.string() + ": the run there already reached t_end = " + io::number_text(t_end) +
                                  " (" + file.filename().string() + "); nothing to do");
     nlohmann::json outputs = h.read("outputs", [&](const nlohmann::json& a) {
         io::RunOutput(dir).restore(a);  // only to check the entries' form
@@ -132,7 +132,7 @@ nlohmann::json restore_checkpoint(Context& ctx, const std::filesystem::path& dir
         try {
             nlohmann::json outputs = detail::restore_from(ctx, older, dir, params, schema, read_case);
             std::cerr << "rsph: note: " << damaged.what() << "; continuing from " << older.string() << " (t = "
-                      << io::shortest_text(ctx.time) << ")\n";
+                      << io::number_text(ctx.time) << ")\n";
             return outputs;
         } catch (const io::CheckpointError& also) {
             throw io::CheckpointError(newest, damaged.reason() + "; and " + also.what());

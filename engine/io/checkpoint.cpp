@@ -1,7 +1,6 @@
 #include "io/checkpoint.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <iterator>
@@ -13,12 +12,6 @@ namespace fs = std::filesystem;
 
 CheckpointError::CheckpointError(const fs::path& file, std::string reason)
     : ParamError(file.string() + ": " + reason), file_(file), reason_(std::move(reason)) {}
-
-std::string shortest_text(double v) {
-    char s[32];
-    const auto r = std::to_chars(s, s + sizeof s, v);
-    return std::string(s, r.ptr);
-}
 
 fs::path previous_checkpoint(const fs::path& file) {
     return file.parent_path() / (file.stem().string() + ".prev" + file.extension().string());

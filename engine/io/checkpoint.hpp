@@ -56,9 +56,6 @@ private:
     std::string reason_;
 };
 
-// The shortest text that reads back as v (0.03, not 0.029999999999999999), for messages.
-std::string shortest_text(double v);
-
 // DIR/checkpoint.prev.bin for DIR/checkpoint.bin: where write_checkpoint keeps the one before.
 std::filesystem::path previous_checkpoint(const std::filesystem::path& file);
 
@@ -175,11 +172,11 @@ void check_checkpoint_particles(const std::filesystem::path& file, const Particl
     };
     auto positive = [&](std::size_t i, const char* name, double v) {
         if (!std::isfinite(v) || !(v > 0.0))
-            bad(i, std::string(name) + " = " + shortest_text(v) + ", not a finite positive number");
+            bad(i, std::string(name) + " = " + number_text(v) + ", not a finite positive number");
     };
     auto finite = [&](std::size_t i, const char* name, const auto& v) {
         if constexpr (std::is_floating_point_v<std::remove_cvref_t<decltype(v)>>) {
-            if (!std::isfinite(v)) bad(i, std::string(name) + " = " + shortest_text(v) + ", not finite");
+            if (!std::isfinite(v)) bad(i, std::string(name) + " = " + number_text(v) + ", not finite");
         } else if (!v.allFinite()) {
             bad(i, std::string(name) + " has a component that is not finite");
         }

@@ -323,7 +323,13 @@ void write_snapshot(const std::filesystem::path& file, const SnapshotData& data)
         check_sizes(data);
         silence_hdf5_errors();
         {
-            Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+            // The 1.10 file format: superblock, object headers and B-trees carry checksums that
+            // libhdf5 verifies on every read, so a damaged metadata byte is refused before it is
+            // decoded (the 1.8 default format has none). Every HDF5 >= 1.10 reads it.
+            Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create file access list");
+            check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110),
+                  "cannot set the file format version", tmp.string());
+            Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
                      "cannot create file", tmp.string());
             write_header(f.get(), data);
             write_units(f.get(), data.units);

@@ -42,7 +42,10 @@ std::uint64_t merge(std::uint64_t acc, std::uint64_t lane) {
 }  // namespace
 
 std::uint64_t xxh64(const void* data, std::size_t bytes, std::uint64_t seed) {
-    const auto* p = static_cast<const unsigned char*>(data);
+    // An empty span may come with a null pointer (an empty vector's data()); null + 0 is
+    // undefined in C, and clang's pointer-overflow check reports it: hash from a valid address.
+    static constexpr unsigned char nothing = 0;
+    const auto* p = bytes == 0 ? &nothing : static_cast<const unsigned char*>(data);
     const unsigned char* const end = p + bytes;
     std::uint64_t h;
     if (bytes >= 32) {

@@ -60,6 +60,7 @@ TEST_CASE("checkpoint: xxh64 gives the reference implementation's values") {
     // 768 bytes (24 stripes of 32).
     using rsph::io::xxh64;
     CHECK(xxh64("") == 0xef46db3751d8e999ULL);
+    CHECK(xxh64(nullptr, 0) == 0xef46db3751d8e999ULL);  // an empty vector's data() may be null
     CHECK(xxh64("a") == 0xd24ec4f1a98c6e5bULL);
     CHECK(xxh64("abc") == 0x44bc2cf5ad770999ULL);
     CHECK(xxh64("Nobody inspects the spammish repetition") == 0xfbcea83c8a378bf1ULL);

@@ -18,6 +18,20 @@ using io::ParamError;
 
 namespace {
 
+// A time bound of the plain build, widened for the sanitizer builds (TSan runs parsing 5-15x
+// slower), which check what runs, not how fast.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr double sanitizer_slowdown = 10.0;
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer) || __has_feature(address_sanitizer)
+constexpr double sanitizer_slowdown = 10.0;
+#else
+constexpr double sanitizer_slowdown = 1.0;
+#endif
+#else
+constexpr double sanitizer_slowdown = 1.0;
+#endif
+
 const char* const source = "cases/test1_variant.yaml";
 
 const io::Schema& schema_for(const std::string& name, const std::string& src) {
@@ -328,7 +342,7 @@ TEST_CASE("params: the parser refuses an alias bomb at once, and files over 1 Mi
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     CHECK(msg == bomb.string() + ": more than 100000 keys and values once its YAML aliases are expanded");
-    CHECK(seconds < 0.5);
+    CHECK(seconds < sanitizer_slowdown * 0.5);
     // a long value repeated through aliases: the flattened text is bounded too
     std::string wide = "case: shock_tube\nbase: &b {k: " + std::string(200000, 'v') + "}\n";
     for (int i = 0; i < 40; ++i) {
