@@ -2,7 +2,9 @@
 """Are two rsph runs bitwise the same? Compares every dataset and /Header attribute of every
 snapshot (bytes, not values: -0.0 and 0.0, or two NaNs, count as different), the jet-front CSV
 where there is one, and the L1 errors, steps and conserved totals of summary.json.
-Usage: compare_snapshots.py RUN_A RUN_B   (exit 0: the same; 1: the first difference is printed)."""
+Usage: compare_snapshots.py RUN_A RUN_B [--summary-keys K1,K2,...]
+  (exit 0: the same; 1: the first difference is printed). --summary-keys compares only those keys
+  of summary.json: for two cases that build the same problem, whose summaries differ in form."""
 import json
 import pathlib
 import sys
@@ -14,7 +16,7 @@ import numpy as np
 RESULT_KEYS = ("status", "time", "steps", "l1", "conserved", "particles", "jet_front", "neighbour_rebuilds")
 
 
-def differences(a: pathlib.Path, b: pathlib.Path):
+def differences(a: pathlib.Path, b: pathlib.Path, result_keys=RESULT_KEYS):
     names_a = sorted(p.name for p in a.glob("snapshot_*.h5"))
     names_b = sorted(p.name for p in b.glob("snapshot_*.h5"))
     if not names_a:
@@ -42,7 +44,7 @@ def differences(a: pathlib.Path, b: pathlib.Path):
         yield "jet_front.csv differs"
     sa = json.loads((a / "summary.json").read_text())
     sb = json.loads((b / "summary.json").read_text())
-    for key in RESULT_KEYS:
+    for key in result_keys:
         if key in sa and sa[key] != sb.get(key):
             yield f"summary.json {key}: {sa[key]} against {sb.get(key)}"
 
@@ -58,9 +60,14 @@ def first_difference(da, db):
 
 
 def main():
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    keys = RESULT_KEYS
+    if len(args) == 4 and args[2] == "--summary-keys":
+        keys = tuple(args[3].split(","))
+        args = args[:2]
+    if len(args) != 2:
         sys.exit(__doc__)
-    for d in differences(pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])):
+    for d in differences(pathlib.Path(args[0]), pathlib.Path(args[1]), keys):
         print(d)
         sys.exit(1)
 

@@ -3,6 +3,7 @@
 add_library(rsph_engine STATIC
   io/params.cpp
   io/snapshot.cpp
+  io/initial_conditions.cpp
   io/xdmf.cpp
   io/run_output.cpp
   io/checkpoint.cpp
@@ -18,6 +19,8 @@ add_library(rsph_engine STATIC
   cases/free_jet.cpp
   cases/free_jet_case.cpp
   cases/free_jet_run.cpp
+  cases/initial_conditions_case.cpp
+  cases/registry.cpp
 )
 target_include_directories(rsph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rsph_engine SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

@@ -58,6 +58,22 @@ add_test(NAME free_jet_record COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DI
          ${CMAKE_CURRENT_BINARY_DIR}/free_jet_cli_1_threads)
 set_tests_properties(free_jet_record PROPERTIES FIXTURES_REQUIRED free_jet_cli_1)
 # The L1 split by waves (cases/error_regions.py) adds up to the engine's L1 with an exact solution of its own.
+# case: initial_conditions. A SWIFT-layout IC file written by an h5py script gives bitwise the
+# results of the same problem built by the shock_tube case; bad IC files stop with one line.
+set(RSPH_IC ${CMAKE_CURRENT_BINARY_DIR}/ic)
+add_test(NAME ic_tube_file COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ic/make_tube_ic.py ${RSPH_IC}/tube_ic.h5)
+set_tests_properties(ic_tube_file PROPERTIES FIXTURES_SETUP ic_file)
+add_test(NAME ic_tube_reference COMMAND rsph run ${CMAKE_CURRENT_SOURCE_DIR}/ic/tube_reference.yaml --quiet
+         --out ${RSPH_IC}/reference)
+set_tests_properties(ic_tube_reference PROPERTIES FIXTURES_SETUP ic_reference)
+add_test(NAME ic_tube_run COMMAND rsph run ${CMAKE_CURRENT_SOURCE_DIR}/ic/tube_ic.yaml --quiet
+         --set file=${RSPH_IC}/tube_ic.h5 --out ${RSPH_IC}/from_file)
+set_tests_properties(ic_tube_run PROPERTIES FIXTURES_REQUIRED ic_file FIXTURES_SETUP ic_run)
+add_test(NAME ic_tube_bitwise COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/compare_snapshots.py
+         ${RSPH_IC}/reference ${RSPH_IC}/from_file --summary-keys status,time,steps,conserved,neighbour_rebuilds)
+set_tests_properties(ic_tube_bitwise PROPERTIES FIXTURES_REQUIRED "ic_reference;ic_run")
+add_test(NAME ic_bad_files COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ic/check_bad_ic.py $<TARGET_FILE:rsph>
+         ${RSPH_IC}/bad_files)
 add_test(NAME error_regions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/error_regions.py --check
          ${CMAKE_CURRENT_BINARY_DIR}/client_run)
 set_tests_properties(error_regions PROPERTIES FIXTURES_REQUIRED client_run)

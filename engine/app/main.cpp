@@ -17,10 +17,7 @@
 #include <tbb/info.h>
 
 #include "app/bench_command.hpp"
-#include "cases/free_jet_case.hpp"
-#include "cases/free_jet_run.hpp"
-#include "cases/shock_tube_case.hpp"
-#include "cases/shock_tube_run.hpp"
+#include "cases/registry.hpp"
 #include "core/activity.hpp"
 #include "driver/restart.hpp"
 #include "io/build_id.hpp"
@@ -33,15 +30,16 @@ namespace {
 namespace fs = std::filesystem;
 using rsph::io::ParamError;
 
-const rsph::io::Schema& schema_for(const std::string& name, const std::string& source) {
-    if (name == "shock_tube") return rsph::shock_tube_schema();
-    if (name == "free_jet") return rsph::free_jet_schema();
-    throw ParamError(source + ": key 'case': unknown case '" + name + "' (known: shock_tube, free_jet)");
+std::string keys_help() {
+    std::string text;
+    for (const auto& c : rsph::case_registry()) text += "\n" + rsph::io::describe_schema(c.schema());
+    return text;
 }
 
-std::string keys_help() {
-    return "\n" + rsph::io::describe_schema(rsph::shock_tube_schema()) + "\n" +
-           rsph::io::describe_schema(rsph::free_jet_schema());
+std::vector<const rsph::io::Schema*> all_schemas() {
+    std::vector<const rsph::io::Schema*> s;
+    for (const auto& c : rsph::case_registry()) s.push_back(&c.schema());
+    return s;
 }
 
 fs::path default_out(const fs::path& case_file) { return fs::path("out") / case_file.stem(); }
@@ -113,7 +111,8 @@ int report_failure(const fs::path& case_file, const std::string& failure, const 
 
 int run_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out, int threads, bool quiet,
                 const fs::path& restart, std::uint64_t progress_every) {
-    const auto params = rsph::io::load_params(case_file, sets, schema_for);
+    const auto params = rsph::io::load_params(case_file, sets, rsph::schema_of_case);
+    const rsph::CaseEntry& entry = rsph::find_case(params.string("case"), params.source);
     if (!restart.empty()) {
         // (only checkpoint.prev.bin: a run killed while it replaced its checkpoint, driver/restart.hpp)
         if (!fs::is_regular_file(restart / "checkpoint.bin") && !fs::is_regular_file(restart / "checkpoint.prev.bin"))
@@ -123,9 +122,7 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
     if (out.empty()) out = default_out(case_file);
     // Before the output folder exists: the snapshots must fit on its disk (those a continued run
     // finds there are written already).
-    const bool jet = params.string("case") == "free_jet";
-    const auto estimate = jet ? rsph::free_jet_estimate(params, rsph::free_jet_from_params(params))
-                              : rsph::shock_tube_estimate(params, rsph::shock_tube_from_params(params));
+    const auto estimate = entry.estimate(params);
     double written = 0.0;
     std::error_code ec;
     if (!restart.empty())
@@ -141,23 +138,9 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
     opt.progress = quiet ? rsph::Progress::Mode::off : rsph::Progress::Mode::auto_detect;
     opt.progress_every = progress_every;
     if (!restart.empty()) opt.restart = restart;
-    if (jet) {
-        const auto r = rsph::run_free_jet(params, opt);
-        if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
-        std::printf("%s: %s, %llu steps to t = %g s in %.1f s (%.3g particle-updates/s), %zu particles at the end\n",
-                    case_file.string().c_str(), params.string("scheme").c_str(),
-                    static_cast<unsigned long long>(r.steps), r.time, r.wall_seconds, r.updates_per_second,
-                    r.final_state.size());
-        std::printf("%10s %14s %22s\n", "t [s]", "jet front [m]", "momentum estimate [m]");
-        for (const auto& f : r.front) std::printf("%10.4g %14.4g %22.4g\n", f.time, f.front, f.estimate);
-        return 0;
-    }
-    const auto r = rsph::run_shock_tube(params, opt);
+    const rsph::CaseOutcome r = entry.run(params, opt);
     if (!r.failure.empty()) return report_failure(case_file, r.failure, out);
-    std::printf("%s: %s, %llu steps to t = %g in %.2f s; L1 rho %.6f v %.6f p %.6f e %.6f -> %s\n",
-                case_file.string().c_str(), params.string("scheme").c_str(),
-                static_cast<unsigned long long>(r.steps), r.time, r.wall_seconds, r.l1.rho, r.l1.v, r.l1.p, r.l1.e,
-                out.string().c_str());
+    for (const auto& line : r.lines) std::printf("%s\n", line.c_str());
     return 0;
 }
 
@@ -176,7 +159,7 @@ std::optional<Variant> variant(const std::string& name) {
 }
 
 int converge_command(const fs::path& case_file, const std::vector<std::string>& sets, fs::path out,
-                     const std::vector<std::string>& schemes, int levels, double mass0, int threads) {
+                     const std::vector<std::string>& schemes, int levels, const std::string& mass0, int threads) {
     // Validate everything before any run: the file, every variant, every level.
     std::vector<Variant> variants;
     for (const auto& s : schemes) {
@@ -184,61 +167,70 @@ int converge_command(const fs::path& case_file, const std::vector<std::string>& 
         if (!v) throw ParamError("--schemes: unknown scheme variant '" + s + "' (rsph, sph, gsph, gsph2, gsph-roe)");
         variants.push_back(*v);
     }
-    const auto base = rsph::io::load_params(case_file, sets, schema_for);
-    // A level halves the particle mass and is scored against the exact Riemann solution: only the
-    // shock tube has both.
-    if (base.string("case") != "shock_tube")
-        throw ParamError(case_file.string() + ": key 'case': rsph converge supports case shock_tube only (this file is '" +
-                         base.string("case") + "')");
-    if (mass0 <= 0.0) mass0 = base.real("mass");
+    auto first = sets;
+    if (!mass0.empty()) first.push_back("mass=" + mass0);
+    const auto base = rsph::io::load_params(case_file, first, rsph::schema_of_case);
+    const rsph::CaseEntry& entry = rsph::find_case(base.string("case"), base.source);
+    // A level refines the case's resolution and is scored against its reference solution: only
+    // cases that have one can converge.
+    if (!entry.refine) {
+        std::string with;
+        for (const auto& c : rsph::case_registry())
+            if (c.refine) with += (with.empty() ? "" : ", ") + c.name;
+        throw ParamError(case_file.string() + ": key 'case': rsph converge needs a case with a reference solution (" +
+                         with + "); this file is '" + entry.name + "'");
+    }
     if (out.empty()) out = fs::path("out") / (case_file.stem().string() + "_convergence");
 
+    // Every level's override (e.g. "mass=0.0015"): its key names the resolution column.
+    std::vector<std::string> level_sets;
+    for (int k = 0; k < levels; ++k) level_sets.push_back(entry.refine(base, k));
+    const std::string res_key = level_sets.front().substr(0, level_sets.front().find('='));
     std::ostringstream csv, md;
     csv.precision(10);
-    csv << "scheme,level,mass,particles,l1_rho,l1_v,l1_p,l1_e,order_rho,steps,wall_seconds\n";
-    md << "| scheme | m | N | L1(rho) | order | L1(v) | L1(p) | L1(e) |\n|---|---|---|---|---|---|---|---|\n";
+    csv << "scheme,level," << res_key << ",particles,l1_rho,l1_v,l1_p,l1_e,order_rho,steps,wall_seconds\n";
+    md << "| scheme | " << (res_key == "mass" ? "m" : res_key)
+       << " | N | L1(rho) | order | L1(v) | L1(p) | L1(e) |\n|---|---|---|---|---|---|---|---|\n";
     std::vector<std::vector<rsph::io::Params>> all(variants.size());
     for (std::size_t s = 0; s < variants.size(); ++s)
         for (int k = 0; k < levels; ++k) {
-            auto over = sets;
+            auto over = first;
             over.insert(over.end(), variants[s].sets.begin(), variants[s].sets.end());
-            char m[64];
-            std::snprintf(m, sizeof m, "mass=%.17g", mass0 / std::pow(2.0, k));
-            over.push_back(m);
-            all[s].push_back(rsph::io::load_params(case_file, over, schema_for));
-            rsph::shock_tube_from_params(all[s].back());
+            over.push_back(level_sets[k]);
+            all[s].push_back(rsph::io::load_params(case_file, over, rsph::schema_of_case));
+            entry.estimate(all[s].back());
         }
     fs::create_directories(out);
-    std::printf("%-9s %-10s %6s %12s %8s\n", "scheme", "mass", "N", "L1(rho)", "order");
+    std::printf("%-9s %-10s %6s %12s %8s\n", "scheme", res_key.c_str(), "N", "L1(rho)", "order");
     for (std::size_t s = 0; s < variants.size(); ++s) {
         double prev = 0.0;
         for (int k = 0; k < levels; ++k) {
-            rsph::ShockTubeOptions opt;
+            rsph::RunOptions opt;
             opt.threads = threads;
-            const auto estimate = rsph::shock_tube_estimate(all[s][k], rsph::shock_tube_from_params(all[s][k]));
+            const auto estimate = entry.estimate(all[s][k]);
             rsph::activity::set("setting up " + variants[s].name + " level " + std::to_string(k) + " (" +
                                 rsph::io::count_text(estimate.particles) + " particles)");
-            const auto r = rsph::run_shock_tube(all[s][k], opt);
+            const auto r = entry.run(all[s][k], opt);
             if (!r.failure.empty()) {
                 std::cerr << "rsph: error: " << variants[s].name << " level " << k << ": " << r.failure << "\n";
                 return 3;
             }
-            const double order = k > 0 ? std::log2(prev / r.l1.rho) : std::nan("");
-            prev = r.l1.rho;
-            const double mass = all[s][k].real("mass");
+            const rsph::ReferenceErrors& l1 = *r.errors;
+            const double order = k > 0 ? std::log2(prev / l1.rho) : std::nan("");
+            prev = l1.rho;
+            const double res = all[s][k].real(res_key);
             char order3[32] = "-", order2[32] = "-";  // rounded, not truncated
             if (k > 0) {
                 std::snprintf(order3, sizeof order3, "%.3f", order);
                 std::snprintf(order2, sizeof order2, "%.2f", order);
             }
-            std::printf("%-9s %-10.6g %6zu %12.6f %8s\n", variants[s].name.c_str(), mass, r.l1.n, r.l1.rho, order3);
-            csv << variants[s].name << ',' << k << ',' << mass << ',' << r.l1.n << ',' << r.l1.rho << ',' << r.l1.v << ','
-                << r.l1.p << ',' << r.l1.e << ',' << (k > 0 ? std::to_string(order) : "") << ',' << r.steps << ','
+            std::printf("%-9s %-10.6g %6zu %12.6f %8s\n", variants[s].name.c_str(), res, l1.particles, l1.rho, order3);
+            csv << variants[s].name << ',' << k << ',' << res << ',' << l1.particles << ',' << l1.rho << ',' << l1.v << ','
+                << l1.p << ',' << l1.e << ',' << (k > 0 ? std::to_string(order) : "") << ',' << r.steps << ','
                 << r.wall_seconds << '\n';
             char row[256];
             std::snprintf(row, sizeof row, "| %s | %.6g | %zu | %.6f | %s | %.6f | %.6f | %.6f |\n", variants[s].name.c_str(),
-                          mass, r.l1.n, r.l1.rho, order2, r.l1.v,
-                          r.l1.p, r.l1.e);
+                          res, l1.particles, l1.rho, order2, l1.v, l1.p, l1.e);
             md << row;
         }
     }
@@ -327,9 +319,7 @@ int main(int argc, char** argv) {
     }
     if (*keys) {
         if (markdown)
-            std::fputs(rsph::io::describe_schemas_markdown({&rsph::shock_tube_schema(), &rsph::free_jet_schema()}, shared_only)
-                           .c_str(),
-                       stdout);
+            std::fputs(rsph::io::describe_schemas_markdown(all_schemas(), shared_only).c_str(), stdout);
         else
             std::fputs(keys_help().c_str() + 1, stdout);
         return 0;
@@ -352,8 +342,8 @@ int main(int argc, char** argv) {
             return rsph::app::bench_command(bopt);
         }
         const int levels = static_cast<int>(count_option("--levels", levels_text, 2, 12));
-        const double mass0 = mass_text.empty() ? 0.0 : positive_option("--mass", mass_text);
-        return converge_command(case_file, sets, out, schemes, levels, mass0, nthreads);
+        if (!mass_text.empty()) positive_option("--mass", mass_text);
+        return converge_command(case_file, sets, out, schemes, levels, mass_text, nthreads);
     } catch (const rsph::RunAlreadyComplete& done) {
         std::printf("rsph: %s\n", done.what());
         return 0;

@@ -34,6 +34,4 @@ using ShockTubeOptions = RunOptions;
 // non-physical returns with `failure` set, its last good snapshot on disk.
 ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions& opt);
 
-nlohmann::json shock_tube_summary(const io::Params& params, const ShockTubeResult& r, const ShockTubeOptions& opt);
-
 }  // namespace rsph

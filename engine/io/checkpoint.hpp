@@ -66,6 +66,7 @@ public:
     CheckpointHeader(std::filesystem::path file, nlohmann::json j) : file_(std::move(file)), j_(std::move(j)) {}
     nlohmann::json release() { return std::move(j_); }
 
+    bool has(std::string_view key) const { return j_.is_object() && j_.contains(key); }
     double real(std::string_view key) const;          // any finite number
     std::uint64_t count(std::string_view key) const;  // a non-negative integer
     std::string string(std::string_view key) const;

@@ -11,12 +11,12 @@
 #include <stdexcept>
 #include <typeinfo>
 
-#include "cases/free_jet_case.hpp"
+#include "cases/registry.hpp"
 #include "cases/scheme_keys.hpp"
-#include "cases/shock_tube_case.hpp"
 #include "core/particles.hpp"
 #include "io/checkpoint.hpp"
 #include "io/params.hpp"
+#include "io/initial_conditions.hpp"
 #include "io/snapshot.hpp"
 
 namespace rsph::fuzz {
@@ -50,13 +50,6 @@ std::string demangled(const std::type_info& t) {
 
 constexpr std::string_view yaml_source = "fuzz_case.yaml";
 
-// The same cases as the command line's (app/main.cpp).
-const io::Schema& schema_for(const std::string& name, const std::string& source) {
-    if (name == "shock_tube") return shock_tube_schema();
-    if (name == "free_jet") return free_jet_schema();
-    throw io::ParamError(source + ": key 'case': unknown case '" + name + "' (known: shock_tube, free_jet)");
-}
-
 void run_yaml(const std::uint8_t* data, std::size_t size) {
     const std::string input(reinterpret_cast<const char*>(data), size);
     std::string text = input;
@@ -73,15 +66,13 @@ void run_yaml(const std::uint8_t* data, std::size_t size) {
         }
     }
     const std::string source(yaml_source);
-    const io::Params p = io::params_from_text(text, source, sets, schema_for);
-    const std::string& name = p.string("case");
-    (void)p.to_json(name == "free_jet" ? free_jet_schema() : shock_tube_schema());
+    // The same cases as the command line's (cases/registry.hpp).
+    const io::Params p = io::params_from_text(text, source, sets, schema_of_case);
+    const CaseEntry& entry = find_case(p.string("case"), source);
+    (void)p.to_json(entry.schema());
     (void)scheme_from_params(p);
     (void)density_from_params(p);
-    if (name == "free_jet")
-        (void)free_jet_from_params(p);
-    else
-        (void)shock_tube_from_params(p);
+    (void)entry.estimate(p);
 }
 
 std::vector<std::string> yaml_dictionary() {
@@ -90,13 +81,15 @@ std::vector<std::string> yaml_dictionary() {
         "'", "\"", "#", "---\n", "...\n", "%YAML 1.2\n", "!!str ", "!!int ", "!!binary ", "!tag ", "~", "null",
         "true", "no", "\t", "\\u0000", "\\x00", "1e308", "1e-310", "-0", "nan", ".nan", ".inf", "-.inf", "0x10",
         "0o17", "+1", "1_000", "4294967296", "9223372036854775807", "9223372036854775808", "-1",
-        "18446744073709551616", "1e400", "0.", "shock_tube", "free_jet", std::string(set_marker), "="};
-    for (const io::Schema* s : {&shock_tube_schema(), &free_jet_schema()})
-        for (const auto& k : s->keys) {
+        "18446744073709551616", "1e400", "0.", std::string(set_marker), "="};
+    for (const auto& c : case_registry()) {
+        d.push_back(c.name);
+        for (const auto& k : c.schema().keys) {
             d.push_back(k.path);
             d.push_back(k.path + "=");
-            for (const auto& c : k.choices) d.push_back(c);
+            for (const auto& choice : k.choices) d.push_back(choice);
         }
+    }
     return d;
 }
 
@@ -190,11 +183,18 @@ std::vector<std::string> checkpoint_dictionary() {
     return d;
 }
 
-// ---- snapshot: the HDF5 snapshot reader ----
+// ---- snapshot: the HDF5 snapshot reader and the initial-conditions reader ----
 
 void run_snapshot(const std::uint8_t* data, std::size_t size) {
     const auto file = input_file(".h5");
     write_file(file, data, size);
+    // The same file as initial conditions (an rsph snapshot is a valid IC file), each judged.
+    try {
+        (void)io::read_initial_conditions_header(file);
+        (void)io::read_initial_conditions(file);
+    } catch (const std::runtime_error& e) {
+        if (auto bad = judge(e, file.string()); !bad.empty()) throw Failure("initial conditions: " + bad);
+    }
     (void)io::read_snapshot(file);
 }
 
@@ -202,7 +202,8 @@ std::vector<std::string> snapshot_dictionary() {
     return {"\x89HDF\r\n\x1a\n", "OHDR", "OCHK", "TREE", "HEAP", "GCOL", "FRHP", "FSHD", "BTHD", "BTIN", "BTLF",
             "SNOD", "Header", "Units", "PartType0", "ParticleIDs", "Coordinates", "Velocities", "Masses",
             "Densities", "Pressures", "InternalEnergies", "SmoothingLengths", "Origin", "Time", "Dimension",
-            "BoxSize", "Scheme", std::string("\xff\xff\xff\xff\xff\xff\xff\xff", 8)};
+            "BoxSize", "Scheme", "InternalEnergy", "SmoothingLength", "Density", "BoxLowerCorner", "Periodic",
+            std::string("\xff\xff\xff\xff\xff\xff\xff\xff", 8)};
 }
 
 std::string scratch_source(std::string_view extension) { return input_file(extension).string(); }

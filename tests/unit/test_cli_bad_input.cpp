@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/registry.hpp"
+
 #include "cases/free_jet_case.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "io/params.hpp"
@@ -322,11 +324,13 @@ TEST_CASE("cli: --version names the version and the build; keys prints the schem
     CHECK(id.find_first_not_of("0123456789abcdef") == std::string::npos);
     const Result k = run_rsph(tmp.path, "keys --markdown");
     CHECK(k.code == 0);
-    CHECK(k.out == rsph::io::describe_schemas_markdown({&rsph::shock_tube_schema(), &rsph::free_jet_schema()}));
+    std::vector<const rsph::io::Schema*> schemas;
+    for (const auto& e : rsph::case_registry()) schemas.push_back(&e.schema());
+    CHECK(k.out == rsph::io::describe_schemas_markdown(schemas));
     const Result c = run_rsph(tmp.path, "converge '" RSPH_SOURCE_DIR "/cases/free_jet_small.yaml'");
     CHECK(c.code == 2);
     CHECK(lines_of(c.err).size() == 1);
-    CHECK(c.err.find("free_jet_small.yaml: key 'case': rsph converge supports case shock_tube only") != std::string::npos);
+    CHECK(c.err.find("free_jet_small.yaml: key 'case': rsph converge needs a case with a reference solution (shock_tube); this file is 'free_jet'") != std::string::npos);
     CHECK_FALSE(fs::exists(tmp.path / "out"));
 }
 

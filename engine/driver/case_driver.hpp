@@ -1,0 +1,126 @@
+#pragma once
+// The one run driver every case goes through: configure the step from the shared keys, let the
+// case lay out its particles and attach its boundary layer, continue from a checkpoint
+// (--restart) or initialise, open the output folder, run the time loop with snapshots and
+// checkpoints, and write the summary; a run that turns non-physical or cannot write stops with
+// its failure recorded (summary.json status "failed"), its last good snapshot kept.
+//
+// A case is a type with
+//   using Context = StepContext<D>;            static constexpr const char* name;
+//   const io::Schema& schema() const;          io::UnitSystem units() const;
+//   void set_up(Context&);                     particles, box, boundary hooks (also on --restart)
+//   void initialise(Context&);                 a fresh run only, after set_up
+//   void save(nlohmann::json& header);         its own counters, into each checkpoint
+//   void restore(const io::CheckpointHeader&); and back (may be called twice, see restart.hpp)
+//   void on_output(Context&, io::RunOutput*);  at each output time, after the snapshot
+//   void finish(Context&, const RunEnd&);      after the loop, failed or not
+//   void write_final(const std::filesystem::path& dir);  files of a successful run
+//   void summarise(nlohmann::json& summary, const RunEnd&) const;  its fields of summary.json
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/run_summary.hpp"
+#include "cases/scheme_keys.hpp"
+#include "driver/restart.hpp"
+#include "driver/run_loop.hpp"
+#include "io/checkpoint.hpp"
+#include "io/particle_snapshot.hpp"
+#include "io/run_options.hpp"
+#include "io/run_output.hpp"
+
+namespace rsph {
+
+// How the time loop ended, whatever the case.
+struct RunEnd {
+    std::string failure;  // empty on success
+    std::uint64_t steps = 0;
+    double time = 0.0;
+    double wall_seconds = 0.0;
+    double wall_seconds_before = 0.0;  // of the runs this one continues (--restart), up to their checkpoint
+    double updates_per_second = 0.0;
+};
+
+template <class Case>
+RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params, const RunOptions& opt) {
+    using Context = typename Case::Context;
+    const io::Schema& schema = c.schema();
+    configure_step(ctx, params);
+    ctx.reuse_neighbours = opt.reuse_neighbours;
+    c.set_up(ctx);
+    RunEnd end;
+    nlohmann::json restored_outputs = nlohmann::json::array();
+    if (opt.restart) {
+        auto read_case = [&](const io::CheckpointHeader& h) {
+            end.wall_seconds_before = h.has("wall_seconds") ? h.real("wall_seconds") : 0.0;
+            c.restore(h);
+        };
+        restored_outputs = restore_checkpoint(ctx, *opt.restart, params, schema, read_case);
+    } else {
+        c.initialise(ctx);
+    }
+    std::optional<io::RunOutput> out;
+    if (opt.out) out.emplace(io::open_run_output(*opt.out, restored_outputs, opt.restart.has_value()));
+    const std::string scheme_name(to_string(ctx.scheme.kind));
+    auto on_output = [&](Context& cx) {
+        if (out) {
+            io::SnapshotData s = io::to_snapshot(cx.parts, cx.time, cx.box, scheme_name);
+            s.units = c.units();
+            out->write_snapshot(s);
+        }
+        c.on_output(cx, out ? &*out : nullptr);
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto on_checkpoint = [&](Context& cx, CheckpointState<Context>& raw) {
+        if (!out) return;
+        nlohmann::json meta = checkpoint_header(cx, raw, params, schema, *out);
+        meta["wall_seconds"] = end.wall_seconds_before + elapsed();
+        c.save(meta);
+        io::write_checkpoint(*opt.out / "checkpoint.bin", raw.parts, meta);
+    };
+    RunControl ctl;
+    ctl.t_end = params.real("t_end");
+    ctl.output_interval = params.real("output.interval");
+    ctl.checkpoint_interval = params.real("checkpoint.interval");
+    Progress progress(opt.progress, opt.progress_every);
+    std::optional<io::WriteError> write_failure;  // recorded in summary.json, then thrown
+    try {
+        run_loop(ctx, ctl, on_output, progress, on_checkpoint);
+    } catch (const RunFailure& f) {
+        end.failure = f.what();
+    } catch (const io::WriteError& e) {
+        write_failure = e;
+        end.failure = e.what();
+    }
+    end.wall_seconds = elapsed();
+    end.updates_per_second = progress.updates_per_second();
+    end.steps = ctx.step;
+    end.time = ctx.time;
+    const StageTimers timers = ctx.timers;
+    const DensityDiagnostics density = ctx.density_total;
+    c.finish(ctx, end);
+    if (!out) return end;
+    if (end.failure.empty()) {
+        try {
+            c.write_final(*opt.out);
+        } catch (const io::WriteError& e) {
+            write_failure = e;
+            end.failure = e.what();
+        }
+    }
+    nlohmann::json j = run_summary(params, schema, {Case::name, end.failure, end.steps, end.time, end.wall_seconds,
+                                                    opt.threads, &timers});
+    j["particle_updates_per_second"] = end.updates_per_second;
+    j["wall_seconds_total"] = end.wall_seconds_before + end.wall_seconds;
+    j["density_iteration"] = {{"requeried", density.requeried}, {"not_converged", density.not_converged},
+                              {"max_iterations", density.max_iterations_used}};
+    c.summarise(j, end);
+    io::write_summary(*opt.out / "summary.json", j, write_failure);
+    return end;
+}
+
+}  // namespace rsph
