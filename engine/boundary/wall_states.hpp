@@ -11,7 +11,12 @@
 // vanishes along every pair axis: the wall does no work on the gas and holds the pressure of the
 // gas next to it, not a prescribed one. Mirroring e rather than rho keeps an isothermal
 // hydrostatic ambient exact (the ghost's density follows its pressure, as the gas's does).
-// A ghost with no fluid in reach keeps its last state. Ghosts do not move (stages/integrate.hpp).
+// A ghost with no fluid in reach keeps its last state. Ghosts do not move: their motion, vhalf
+// (stages/integrate.hpp), is zero.
+//
+// A fluid particle that crossed the wall plane in a step is reflected back (position and normal
+// velocity): none passes the wall, and the reflected particle is closer to where it was before
+// the step than the step took it, so the neighbour lists' skin still covers it.
 #include "core/box.hpp"
 #include "core/eos.hpp"
 #include "core/parallel.hpp"
@@ -52,8 +57,20 @@ template <int D, class Kernel>
 void mirror_wall_states(Particles<D>& p, const Box<D>& box, const NeighbourCandidates& cand, const IdealGas& eos,
                         const Vec<D>& body) {
     parallel_for(p.size(), [&](std::size_t i) {
-        if (p.kind[i] == ParticleKind::wall) mirror_wall_state<D, Kernel>(p, box, cand, eos, body, i);
+        if (p.kind[i] != ParticleKind::wall) return;
+        p.vhalf[i] = Vec<D>::Zero();
+        mirror_wall_state<D, Kernel>(p, box, cand, eos, body, i);
     });
+}
+
+// Fluid particle i, if it lies below the wall plane x[axis] = position (the fluid is above it),
+// reflected back across it.
+template <int D>
+void reflect_off_wall(Particles<D>& p, std::size_t i, int axis, double position) {
+    if (p.kind[i] != ParticleKind::fluid || !(p.x[i][axis] < position)) return;
+    p.x[i][axis] = 2.0 * position - p.x[i][axis];
+    p.v[i][axis] = -p.v[i][axis];
+    p.vhalf[i][axis] = -p.vhalf[i][axis];
 }
 
 }  // namespace rsph

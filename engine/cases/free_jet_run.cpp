@@ -6,7 +6,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "boundary/jet_boundaries.hpp"
+#include "boundary/outlet_buffer.hpp"
+#include "boundary/velocity_inlet.hpp"
+#include "boundary/wall_states.hpp"
 #include "cases/free_jet_case.hpp"
 #include "driver/case_driver.hpp"
 
@@ -44,63 +46,78 @@ void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
 }
 
 // The free jet as the case driver runs it: the lattice of make_free_jet with the jet's boundary
-// layer (inlet, no-slip wall at z = 0, pressure outlets on the other faces), the jet-front
-// distance at every output time (jet_front.csv) and the inflow counters.
+// layer, composed of a velocity inlet in the nozzle (boundary/velocity_inlet.hpp), a no-slip
+// adiabatic wall on the rest of the floor z = 0 (boundary/wall_states.hpp) and pressure outlets on
+// the other faces (boundary/outlet_buffer.hpp); the jet-front distance at every output time
+// (jet_front.csv) and the inflow counters.
 struct FreeJetCase {
     using Context = StepContext<3>;
     static constexpr const char* name = "free_jet";
     FreeJetCase(const io::Params& p, FreeJetResult& r) : params(p), res(r) {}
     const io::Params& params;
     FreeJetResult& res;
-    JetBoundaries bc;
+    VelocityInlet<3> inlet;
+    OutletBuffer<3> outlets;
+    std::uint64_t next_id = 0;
+    std::uint64_t removed = 0, entered = 0;  // removed: gas that left through the outlets
+    std::uint64_t not_refilled = 0;  // entries whose refill ghost would have sat on another (outlet_buffer.hpp)
     std::ostringstream csv;
 
     const io::Schema& schema() const { return free_jet_schema(); }
     io::UnitSystem units() const { return io::UnitSystem::si(); }
     void set_up(Context& ctx) {
         ctx.body_acceleration = Vec<3>(0.0, 0.0, -res.setup.gravity);
-        ctx.walls = true;
-        bc.next_id = make_free_jet(res.setup, Context::kernel::support_factor, ctx.parts, ctx.box);
-        bc.spacing = res.setup.spacing;
-        bc.layers = jet_ghost_layers(res.setup.h_factor, Context::kernel::support_factor);
-        bc.outlets.box = ctx.box;
-        bc.outlets.open = {{{true, true}, {true, true}, {false, true}}};  // all faces but the bottom
-        bc.outlets.spacing = bc.spacing;
-        bc.outlets.layers = bc.layers;
-        bc.outlets.ambient_pressure = [s = res.setup](const Vec<3>& x) { return s.ambient_p_at(x[2]); };
-        bc.outlets.ambient_mass = [s = res.setup](const Vec<3>& x) { return s.ambient_rho_at(x[2]) * std::pow(s.spacing, 3); };
+        next_id = make_free_jet(res.setup, Context::kernel::support_factor, ctx.parts, ctx.box);
+        const int layers = jet_ghost_layers(res.setup.h_factor, Context::kernel::support_factor);
+        inlet.axis = 2;
+        inlet.position = 0.0;
+        inlet.spacing = res.setup.spacing;
+        inlet.layers = layers;
+        outlets.box = ctx.box;
+        outlets.open = {{{true, true}, {true, true}, {false, true}}};  // all faces but the bottom
+        outlets.spacing = res.setup.spacing;
+        outlets.layers = layers;
+        outlets.ambient_pressure = [s = res.setup](const Vec<3>& x) { return s.ambient_p_at(x[2]); };
+        outlets.ambient_mass = [s = res.setup](const Vec<3>& x) { return s.ambient_rho_at(x[2]) * std::pow(s.spacing, 3); };
+        // walls first: the outlet ghosts next to the floor read none of them
         ctx.ghost_states = [this, &ctx](Particles<3>& p, const NeighbourCandidates& cand) {
-            bc.outlets.states<Context::kernel>(p, ctx.box, cand, ctx.eos.gamma);
+            mirror_wall_states<3, Context::kernel>(p, ctx.box, cand, ctx.eos, ctx.body_acceleration);
+            outlets.states<Context::kernel>(p, ctx.box, cand, ctx.eos.gamma);
         };
         res.max_particles = ctx.parts.size();
         ctx.boundaries = [this](Particles<3>& p) {
-            bc(p);
+            const std::size_t n = p.size();
+            for (std::size_t i = 0; i < n; ++i)
+                if (!inlet.admit(p, i, next_id)) reflect_off_wall(p, i, 2, 0.0);  // the floor, and back into the nozzle
+            const auto counts = outlets.exchange(p, next_id);
+            removed += counts.left;
+            entered += counts.entered;
+            not_refilled += counts.not_refilled;
             res.max_particles = std::max(res.max_particles, p.size());
         };
-        // The wall reflects a particle that crossed z = 0 back to -z: closer to where it was before the
-        // step than the step took it, so the neighbour lists' skin still covers it. Injected particles
-        // extend the lists; removal changes Particles::generation, which rebuilds them.
+        // The wall's reflection keeps the lists' skin valid (boundary/wall_states.hpp). Injected
+        // particles extend the lists; removal changes Particles::generation, which rebuilds them.
         ctx.boundaries_move_particles = false;
         csv << "time,jet_front,momentum_estimate,jet_mass,particles\n";
     }
     void initialise(Context& ctx) { balance_lattice_density(ctx, res.setup); }
     void save(nlohmann::json& meta) const {
-        meta["next_id"] = bc.next_id;
-        meta["injected"] = bc.injected;
-        meta["removed"] = bc.removed;
-        meta["entered"] = bc.entered;
-        meta["not_refilled"] = bc.not_refilled;
+        meta["next_id"] = next_id;
+        meta["injected"] = inlet.injected;
+        meta["removed"] = removed;
+        meta["entered"] = entered;
+        meta["not_refilled"] = not_refilled;
         meta["max_particles"] = res.max_particles;
         meta["csv"] = csv.str();
         meta["front"] = nlohmann::json::array();
         for (const auto& f : res.front) meta["front"].push_back({f.time, f.front, f.estimate, f.jet_mass, f.particles});
     }
     void restore(const io::CheckpointHeader& h) {
-        bc.next_id = h.count("next_id");
-        bc.injected = h.count("injected");
-        bc.removed = h.count("removed");
-        bc.entered = h.count("entered");
-        bc.not_refilled = h.count("not_refilled");
+        next_id = h.count("next_id");
+        inlet.injected = h.count("injected");
+        removed = h.count("removed");
+        entered = h.count("entered");
+        not_refilled = h.count("not_refilled");
         res.max_particles = h.count("max_particles");
         csv.str("");
         csv << h.string("csv");
@@ -125,12 +142,12 @@ struct FreeJetCase {
         res.wall_seconds = end.wall_seconds;
         res.wall_seconds_before = end.wall_seconds_before;
         res.updates_per_second = end.updates_per_second;
-        res.injected = bc.injected;
-        res.removed = bc.removed;
-        res.entered = bc.entered;
-        res.not_refilled = bc.not_refilled;
+        res.injected = inlet.injected;
+        res.removed = removed;
+        res.entered = entered;
+        res.not_refilled = not_refilled;
         const double m_jet = res.setup.jet_rho() * std::pow(res.setup.spacing, 3);
-        res.inlet_mass_flux = res.time > 0.0 ? static_cast<double>(bc.injected) * m_jet / res.time : 0.0;
+        res.inlet_mass_flux = res.time > 0.0 ? static_cast<double>(inlet.injected) * m_jet / res.time : 0.0;
         res.timers = ctx.timers;
         res.final_state = std::move(ctx.parts);
     }

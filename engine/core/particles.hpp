@@ -11,12 +11,13 @@
 
 namespace rsph {
 
-// Fluid particles evolve. Boundary and inlet particles carry a prescribed state (far-field tube
-// ends, outlet ghosts; the inlet's reservoir) and only move with their own velocity; an inlet
-// particle becomes fluid when it crosses into the domain (boundary/jet_boundaries.hpp). Wall
-// ghosts stay put and take the fluid's state mirrored after every density stage
-// (boundary/wall_states.hpp). Outlet ghosts take the fluid's velocity and the ambient pressure
-// and move with their `vhalf` (boundary/outlet_buffer.hpp).
+// Fluid particles evolve; the stages know only them and ghosts, whose state and motion (vhalf)
+// the case's boundary layer sets (graph/step_context.hpp). The ghosts' kinds are those of the
+// boundary types in boundary/: boundary particles carry a prescribed state and move with their
+// own velocity (a tube's far-field ends); inlet particles are a velocity inlet's reservoir and
+// become fluid when they cross into the domain (boundary/velocity_inlet.hpp); wall ghosts stay
+// put and take the fluid's state mirrored (boundary/wall_states.hpp); outlet ghosts hold the
+// ambient pressure and move with the gas (boundary/outlet_buffer.hpp).
 enum class ParticleKind : std::uint8_t { fluid = 0, boundary = 1, inlet = 2, wall = 3, outlet = 4 };
 
 template <int D>

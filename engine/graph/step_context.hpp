@@ -8,7 +8,6 @@
 #include <functional>
 #include <string>
 
-#include "boundary/wall_states.hpp"
 #include "core/activity.hpp"
 #include "core/box.hpp"
 #include "core/spatial_sort.hpp"
@@ -65,15 +64,14 @@ struct StepContext {
     // The step as a dataflow over blocks (graph/block_step.hpp) instead of one barrier per stage.
     bool block_graph = false;
     Vec<D> body_acceleration = Vec<D>::Zero();  // gravity on the fluid
-    // Whether there are wall ghosts (ParticleKind::wall) whose state is mirrored from the fluid
-    // after every density stage (boundary/wall_states.hpp).
-    bool walls = false;
-    // Other ghosts whose state follows the fluid, set after every density stage and the walls
-    // (outlets: boundary/outlet_buffer.hpp); reads the fluid and the candidate lists.
+    // The boundary layer, which the case owns (boundary/ holds the types it composes). Stages
+    // know only fluid particles, which evolve, and ghosts, whose state and motion (vhalf) the
+    // layer sets: ghost_states after every density stage (walls mirror the fluid, outlets hold
+    // the ambient pressure), reading the fluid and the candidate lists; boundaries after each
+    // step (inflow, exchanges with outlets, reflection at walls), which may add and remove
+    // particles (which Particles::generation tracks).
     std::function<void(Particles<D>&, const NeighbourCandidates&)> ghost_states;
-    bool has_ghost_states() const { return walls || static_cast<bool>(ghost_states); }
-    // Case-specific boundary conditions applied after each step (inlets, outlets, walls); may add
-    // and remove particles (which Particles::generation tracks).
+    bool has_ghost_states() const { return static_cast<bool>(ghost_states); }
     std::function<void(Particles<D>&)> boundaries;
     // Whether `boundaries` may move a particle further from where it was before the step than the
     // step itself did (then the neighbour lists are rebuilt after it, as their skin cannot tell).
@@ -150,13 +148,12 @@ struct StepContext {
         stage_ghost_states();
         prepared = true;
     }
-    // reads x, h, rho, p, e, v of the fluid, candidates; writes the state of wall and outlet ghosts
+    // reads x, h, rho, p, e, v of the fluid, candidates; writes the ghosts' state (the case's ghost_states)
     void stage_ghost_states() {
         if (!has_ghost_states()) return;
         timed(Stage::boundaries, [&] { update_ghost_states(); });
     }
     void update_ghost_states() {
-        if (walls) mirror_wall_states<D, Kernel>(parts, box, candidates, eos, body_acceleration);
         if (ghost_states) ghost_states(parts, candidates);
     }
     void record_density(const DensityDiagnostics& d) {

@@ -1,10 +1,10 @@
 #pragma once
-// Advance one step. Fluid particles: x += dt x*, v += dt a, e += dt de/dt, where x* is the
-// time-centred velocity of eq. (25) (time_centred) or the old velocity (forward Euler, the paper's
-// choice for SPH). Boundary and inlet particles move with their own, fixed velocity; wall ghosts
-// stay put (their velocity is the mirrored state of boundary/wall_states.hpp, not a motion);
-// outlet ghosts move with vhalf, the part of their velocity along their face's normal
-// (boundary/outlet_buffer.hpp).
+// Advance one step. Every particle moves with its vhalf: x += dt vhalf. A fluid particle's vhalf is
+// x* of the pair-force stage, the time-centred velocity of eq. (25) (time_centred) or the old
+// velocity (forward Euler, the paper's choice for SPH), and it evolves: v += dt a,
+// e += dt de/dt. A ghost's vhalf is its motion, which the boundary layer that owns it sets (its
+// velocity may be a mirrored state rather than a motion: boundary/wall_states.hpp); its state is
+// that layer's too.
 // A fluid particle's h is extrapolated with its rate over the last step, h += dt dh/dt: the
 // density stage's iteration then starts next to its root (stages/density.hpp).
 #include <algorithm>
@@ -19,9 +19,7 @@ namespace rsph {
 // each particle moved, neighbours/candidates.hpp) unless path is null.
 template <int D>
 void integrate_one(Particles<D>& parts, const Box<D>& box, double dt, std::size_t i, double* path) {
-    const ParticleKind k = parts.kind[i];
-    const Vec<D> dx = k == ParticleKind::wall ? Vec<D>(Vec<D>::Zero())
-                                              : Vec<D>(dt * (k == ParticleKind::fluid || k == ParticleKind::outlet ? parts.vhalf[i] : parts.v[i]));
+    const Vec<D> dx = dt * parts.vhalf[i];
     parts.x[i] += dx;
     if (parts.kind[i] == ParticleKind::fluid) {
         parts.v[i] += dt * parts.a[i];

@@ -190,11 +190,9 @@ public:
 
         PairBatch& batch = w.batch;
         for (std::size_t i = b0; i < b1; ++i) {
-            if (!is_fluid(i)) {
+            if (!is_fluid(i)) {  // a ghost: its vhalf is its motion, set by its boundary layer (integrate.hpp)
                 parts.a[i].setZero();
                 parts.dedt[i] = 0.0;
-                // an outlet ghost's vhalf is its motion (boundary/outlet_buffer.hpp)
-                if (parts.kind[i] != ParticleKind::outlet) parts.vhalf[i] = parts.v[i];
                 continue;
             }
             const auto ii = static_cast<std::uint32_t>(i);

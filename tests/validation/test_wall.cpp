@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "boundary/wall_states.hpp"
 #include "graph/step_context.hpp"
 #include "graph/step_graph.hpp"
 #include "riemann/solver.hpp"
@@ -25,7 +26,10 @@ WallRun run_wall(rsph::SchemeKind kind, double t_end, bool block_graph, bool wal
     rsph::StepContext<2> ctx;
     ctx.scheme.kind = kind;
     ctx.eos.gamma = gamma_air;
-    ctx.walls = walls;
+    if (walls)
+        ctx.ghost_states = [&ctx](rsph::Particles<2>& p, const rsph::NeighbourCandidates& cand) {
+            rsph::mirror_wall_states<2, rsph::StepContext<2>::kernel>(p, ctx.box, cand, ctx.eos, ctx.body_acceleration);
+        };
     ctx.block_graph = block_graph;
     ctx.pair_block = 128;
     const int g = static_cast<int>(std::ceil(3.0 * ctx.density.h_factor)) + 1;
