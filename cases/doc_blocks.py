@@ -34,6 +34,10 @@ Blocks, each rendered from its record under cases/results/, and the command that
       RSPH_COMPARISON_RECORD=cases/results/free_jet bash cases/free_jet_comparison.sh cases/free_jet.yaml DIR
   free_jet_small_fronts  jet fronts of the small preset                   free_jet_small/<run>/jet_front.csv
       RSPH_COMPARISON_FRONTS=cases/results/free_jet_small bash cases/free_jet_comparison.sh cases/free_jet_small.yaml DIR
+  multid_claim           the multi-D suite's headline numbers per scheme  multid/<case>.jsonl
+  multid_kh, multid_gresho, multid_gresho_energy, multid_sound, multid_shear, multid_noh, multid_sedov
+                         each case's metric over its resolution ladder    multid/<case>.jsonl
+      bash cases/multid_suite.sh   (numpy, h5py; about 30 minutes on 2 cores)
   keys                   every case-file key                              `rsph keys --markdown`
   keys_shared            the keys every case has alike                    `rsph keys --markdown --shared`
 """
@@ -195,6 +199,18 @@ def render_free_jet_ambient(_):
                   "GSPH far p (sd)", "median speed", "side-face u_n"], rows)
 
 
+def render_multid_claim(_):
+    import multid_results
+    header, rows = multid_results.claim_table()
+    return table(header, rows)
+
+
+def multid_ladder(case, key, fmt):
+    import multid_results
+    cols, rows = multid_results.ladder_table(case, key, fmt)
+    return table(["scheme"] + cols, rows)
+
+
 def render_keys(opts, shared=False):
     cmd = [opts.rsph, "keys", "--markdown"] + (["--shared"] if shared else [])
     try:
@@ -216,6 +232,14 @@ RENDERERS = {
     "free_jet_fronts": render_free_jet_fronts,
     "free_jet_ambient": render_free_jet_ambient,
     "free_jet_small_fronts": render_free_jet_small_fronts,
+    "multid_claim": render_multid_claim,
+    "multid_kh": lambda _: multid_ladder("kelvin_helmholtz", "M(1.5)", ".4f"),
+    "multid_gresho": lambda _: multid_ladder("gresho", "l1_vphi", ".4f"),
+    "multid_gresho_energy": lambda _: multid_ladder("gresho", "kinetic_loss", ".3f"),
+    "multid_sound": lambda _: multid_ladder("sound_wave", "nu_eff_over_ch", ".4f"),
+    "multid_shear": lambda _: multid_ladder("shear_wave", "nu_eff_over_ch", ".4f"),
+    "multid_noh": lambda _: multid_ladder("noh", "l1_rho", ".3f"),
+    "multid_sedov": lambda _: multid_ladder("sedov", "shock_radius", ".3f"),
     "keys": render_keys,
     "keys_shared": lambda opts: render_keys(opts, shared=True),
 }

@@ -21,6 +21,11 @@ add_library(rsph_engine STATIC
   cases/free_jet_run.cpp
   cases/initial_conditions_case.cpp
   cases/registry.cpp
+  cases/kelvin_helmholtz_case.cpp
+  cases/gresho_case.cpp
+  cases/linear_wave_case.cpp
+  cases/noh_case.cpp
+  cases/sedov_case.cpp
 )
 target_include_directories(rsph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rsph_engine SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

@@ -74,6 +74,27 @@ add_test(NAME ic_tube_bitwise COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/ben
 set_tests_properties(ic_tube_bitwise PROPERTIES FIXTURES_REQUIRED "ic_reference;ic_run")
 add_test(NAME ic_bad_files COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ic/check_bad_ic.py $<TARGET_FILE:rsph>
          ${RSPH_IC}/bad_files)
+# The multi-D suite at its coarsest level, each run against its record and the case's bounds
+# (cases/multid_check.py; the records are written by bash cases/multid_suite.sh).
+foreach(spec "kelvin_helmholtz|32|--set scheme=rsph --set rsph.seed=0|rsph_s0_n32"
+             "gresho|32|--set scheme=rsph --set rsph.seed=0|rsph_s0_n32"
+             "sound_wave|32|--set scheme=rsph --set rsph.seed=1|rsph_s1_n32"
+             "shear_wave|32|--set scheme=gsph --set gsph.order=2|gsph2_n32"
+             "noh|48|--set scheme=rsph --set rsph.seed=0|rsph_s0_n48"
+             "sedov|16|--set scheme=gsph --set gsph.order=1|gsph1_n16")
+  string(REPLACE "|" ";" parts "${spec}")
+  list(GET parts 0 mcase)
+  list(GET parts 1 mn)
+  list(GET parts 2 msets)
+  list(GET parts 3 mrun)
+  separate_arguments(msets)
+  add_test(NAME multid_${mcase}_run COMMAND rsph run ${PROJECT_SOURCE_DIR}/cases/${mcase}.yaml --quiet --set n=${mn}
+           ${msets} --out ${CMAKE_CURRENT_BINARY_DIR}/multid/${mcase}/${mrun})
+  set_tests_properties(multid_${mcase}_run PROPERTIES FIXTURES_SETUP multid_${mcase})
+  add_test(NAME multid_${mcase} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/multid_check.py ${mcase}
+           ${CMAKE_CURRENT_BINARY_DIR}/multid/${mcase}/${mrun})
+  set_tests_properties(multid_${mcase} PROPERTIES FIXTURES_REQUIRED multid_${mcase})
+endforeach()
 add_test(NAME error_regions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/error_regions.py --check
          ${CMAKE_CURRENT_BINARY_DIR}/client_run)
 set_tests_properties(error_regions PROPERTIES FIXTURES_REQUIRED client_run)

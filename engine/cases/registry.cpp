@@ -11,6 +11,13 @@
 
 namespace rsph {
 
+// The cases on a periodic lattice, each in its own file (cases/lattice_case.hpp).
+CaseEntry kelvin_helmholtz_case();
+CaseEntry gresho_case();
+CaseEntry linear_wave_case();
+CaseEntry noh_case();
+CaseEntry sedov_case();
+
 namespace {
 
 template <class Result>
@@ -74,6 +81,8 @@ const std::vector<CaseEntry>& case_registry() {
                      &free_jet_outcome, {}});
         c.push_back({"initial_conditions", "any problem from an HDF5 IC file (SWIFT/GADGET layout) or an rsph snapshot",
                      &initial_conditions_schema, &initial_conditions_estimate, &run_initial_conditions, {}});
+        for (auto entry : {kelvin_helmholtz_case, gresho_case, linear_wave_case, noh_case, sedov_case})
+            c.push_back(entry());
         return c;
     }();
     return cases;

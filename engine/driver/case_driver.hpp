@@ -6,7 +6,7 @@
 // its failure recorded (summary.json status "failed"), its last good snapshot kept.
 //
 // A case is a type with
-//   using Context = StepContext<D>;            static constexpr const char* name;
+//   using Context = StepContext<D>;            const char* name (its `case:` name);
 //   const io::Schema& schema() const;          io::UnitSystem units() const;
 //   void set_up(Context&);                     particles, box, boundary hooks (also on --restart)
 //   void initialise(Context&);                 a fresh run only, after set_up
@@ -112,7 +112,7 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
             end.failure = e.what();
         }
     }
-    nlohmann::json j = run_summary(params, schema, {Case::name, end.failure, end.steps, end.time, end.wall_seconds,
+    nlohmann::json j = run_summary(params, schema, {c.name, end.failure, end.steps, end.time, end.wall_seconds,
                                                     opt.threads, &timers});
     j["particle_updates_per_second"] = end.updates_per_second;
     j["wall_seconds_total"] = end.wall_seconds_before + end.wall_seconds;

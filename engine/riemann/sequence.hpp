@@ -65,10 +65,12 @@ inline std::string_view to_string(SequenceKind kind) {
 }
 
 // eps = w (2 q - 1) in [-w, w) from the n-th element q of the chosen sequence. The van der Corput
-// sequence ignores `seed` (it is deterministic; n = 1 gives q = 1/2, eps = 0: the pair's
-// midpoint, which is GSPH's star state unless a rarefaction fan straddles x/t = 0).
+// sequence is deterministic; `seed` offsets its index (element n + seed), so that runs with
+// different seeds sample differently while seed 0 is the paper's sequence (n = 1 gives q = 1/2,
+// eps = 0: the pair's midpoint, which is GSPH's star state unless a rarefaction fan straddles
+// x/t = 0).
 inline double sample_epsilon(SequenceKind kind, std::uint64_t n, std::uint64_t seed, double w) {
-    const double q = kind == SequenceKind::van_der_corput ? van_der_corput(n) : uniform_from_counter(seed, n);
+    const double q = kind == SequenceKind::van_der_corput ? van_der_corput(n + seed) : uniform_from_counter(seed, n);
     return w * (2.0 * q - 1.0);
 }
 

@@ -330,7 +330,7 @@ TEST_CASE("cli: --version names the version and the build; keys prints the schem
     const Result c = run_rsph(tmp.path, "converge '" RSPH_SOURCE_DIR "/cases/free_jet_small.yaml'");
     CHECK(c.code == 2);
     CHECK(lines_of(c.err).size() == 1);
-    CHECK(c.err.find("free_jet_small.yaml: key 'case': rsph converge needs a case with a reference solution (shock_tube); this file is 'free_jet'") != std::string::npos);
+    CHECK(c.err.find("free_jet_small.yaml: key 'case': rsph converge needs a case with a reference solution (shock_tube, gresho, noh); this file is 'free_jet'") != std::string::npos);
     CHECK_FALSE(fs::exists(tmp.path / "out"));
 }
 

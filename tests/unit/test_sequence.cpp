@@ -101,7 +101,10 @@ TEST_CASE("sample_epsilon: bounds, scaling and the van der Corput centre") {
     CHECK(sample_epsilon(SequenceKind::van_der_corput, 2, 0, 1.0) == -0.5);
     CHECK(sample_epsilon(SequenceKind::van_der_corput, 3, 0, 2.0) == 1.0);
     CHECK(sample_epsilon(SequenceKind::van_der_corput, 0, 0, 1.0) == -1.0);
-    CHECK(sample_epsilon(SequenceKind::van_der_corput, 5, 1, 1.0) == sample_epsilon(SequenceKind::van_der_corput, 5, 2, 1.0));
+    // the seed offsets the van der Corput index: element n + seed
+    CHECK(sample_epsilon(SequenceKind::van_der_corput, 5, 1, 1.0) == sample_epsilon(SequenceKind::van_der_corput, 6, 0, 1.0));
+    CHECK(sample_epsilon(SequenceKind::van_der_corput, 5, 2, 1.0) == 2.0 * rsph::riemann::van_der_corput(7) - 1.0);
+    CHECK(sample_epsilon(SequenceKind::van_der_corput, 5, 1, 1.0) != sample_epsilon(SequenceKind::van_der_corput, 5, 2, 1.0));
     CHECK(sample_epsilon(SequenceKind::uniform, 5, 1, 1.0) == 2.0 * uniform_from_counter(1, 5) - 1.0);
 }
 
