@@ -95,6 +95,8 @@ foreach(spec "kelvin_helmholtz|32|--set scheme=rsph --set rsph.seed=0|rsph_s0_n3
            ${CMAKE_CURRENT_BINARY_DIR}/multid/${mcase}/${mrun})
   set_tests_properties(multid_${mcase} PROPERTIES FIXTURES_REQUIRED multid_${mcase})
 endforeach()
+add_test(NAME multid_bad_keys COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_case_keys.py
+         $<TARGET_FILE:rsph> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/multid_bad_keys)
 add_test(NAME error_regions COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/error_regions.py --check
          ${CMAKE_CURRENT_BINARY_DIR}/client_run)
 set_tests_properties(error_regions PROPERTIES FIXTURES_REQUIRED client_run)

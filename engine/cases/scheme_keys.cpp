@@ -31,7 +31,7 @@ void add_scheme_keys(io::Schema& s) {
     // free disk are checked besides.
     k.push_back(io::key("limits.max_particles", KeyType::real, "5e7", "most particles at once (5e7: the 3D free jet at h_factor 0.9 in 60 GB, a 64 GiB machine); the memory the count needs is checked against the machine's besides").at_least(8.0).at_most(4294967295.0));
     k.push_back(io::key("limits.max_memory", KeyType::real, "0", "bytes of memory the estimate may reach (0: the machine's physical memory, or its cgroup limit)").at_least(0.0));
-    k.push_back(io::key("limits.max_steps", KeyType::real, "1e7", "most time steps, estimated as t_end / dt from the initial states").at_least(1.0));
+    k.push_back(io::key("limits.max_steps", KeyType::real, "1e7", "most time steps: estimated as t_end / dt from the initial states before the run, and counted during it (a run still short of t_end after this many stops, exit 3)").at_least(1.0));
     k.push_back(io::key("limits.max_snapshots", KeyType::real, "10000", "most snapshots (t_end / output.interval + 1); their bytes are checked against the free disk besides").at_least(2.0));
     k.push_back(io::key("limits.max_checkpoints", KeyType::real, "10000", "most checkpoints (t_end / checkpoint.interval)").at_least(1.0));
 }

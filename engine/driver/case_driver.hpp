@@ -86,6 +86,7 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
     ctl.t_end = params.real("t_end");
     ctl.output_interval = params.real("output.interval");
     ctl.checkpoint_interval = params.real("checkpoint.interval");
+    ctl.max_steps = params.real("limits.max_steps");
     Progress progress(opt.progress, opt.progress_every);
     std::optional<io::WriteError> write_failure;  // recorded in summary.json, then thrown
     try {

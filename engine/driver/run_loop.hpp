@@ -22,6 +22,9 @@ struct RunControl {
     double t_end = 0.0;
     double output_interval = 0.0;      // 0: initial and final state only
     double checkpoint_interval = 0.0;  // 0: no checkpoints
+    // limits.max_steps: a run still short of t_end after this many steps stops (a case's estimate
+    // of its steps comes from its initial states, which a run may leave far behind)
+    double max_steps = std::numeric_limits<double>::infinity();
 };
 
 // What a checkpoint holds of the step that reached its time: the particles and the run's counters
@@ -96,6 +99,13 @@ void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progres
         check(false);
         if (!(ctx.dt > 0.0) || !std::isfinite(ctx.dt))
             throw RunFailure("time step collapsed to " + std::to_string(ctx.dt) + " at step " + std::to_string(ctx.step));
+        if (static_cast<double>(ctx.step) >= ctl.max_steps && ctx.time < ctl.t_end) {
+            std::ostringstream os;
+            os.precision(6);
+            os << "reached limits.max_steps = " << ctl.max_steps << " steps at t = " << ctx.time << ", short of t_end = "
+               << ctl.t_end << " (dt = " << ctx.dt << "); raise it with --set limits.max_steps=N";
+            throw RunFailure(os.str());
+        }
         const bool checkpoint = ctl.checkpoint_interval > 0.0 && ctx.time >= next_checkpoint;
         std::optional<CheckpointState<Context>> raw;
         if (checkpoint) {

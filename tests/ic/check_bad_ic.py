@@ -101,6 +101,14 @@ def main():
         print(f"{'ok  ' if same else 'FAIL'} an rsph snapshot as IC file starts from its particles")
         if not same:
             failures.append("snapshot as IC")
+    # The step limit holds during the run too (an IC file's first step is unknown before it).
+    out = work / "limited"
+    r = subprocess.run([rsph, "run", str(yaml), "--quiet", "--out", str(out), "--set", "limits.max_steps=3", "--set", "t_end=1"],
+                       capture_output=True, text=True)
+    ok = r.returncode == 3 and "reached limits.max_steps = 3 steps" in r.stderr and (out / "summary.json").exists()
+    print(f"{'ok  ' if ok else 'FAIL'} limits.max_steps=3 stops the run: exit {r.returncode}: {r.stderr.strip()}")
+    if not ok:
+        failures.append("limits.max_steps")
     if failures:
         sys.exit(f"check_bad_ic.py: {len(failures)} failed: {', '.join(failures)}")
 
