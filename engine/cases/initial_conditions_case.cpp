@@ -1,7 +1,6 @@
 #include "cases/initial_conditions_case.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "cases/conserved.hpp"
 #include "cases/scheme_keys.hpp"
@@ -143,16 +142,7 @@ CaseOutcome run_dimension(const io::Params& p, const io::InitialConditions& ic, 
     InitialConditionsCase<D> c(p, ic, file);
     StepContext<D> ctx;
     const RunEnd end = drive_case(c, ctx, p, opt);
-    CaseOutcome o;
-    o.failure = end.failure;
-    o.steps = end.steps;
-    o.wall_seconds = end.wall_seconds;
-    char line[512];
-    std::snprintf(line, sizeof line, "%s: %s, %dD, %llu steps to t = %g in %.2f s (%.3g particle-updates/s), %zu particles",
-                  p.source.c_str(), p.string("scheme").c_str(), D, static_cast<unsigned long long>(end.steps), end.time,
-                  end.wall_seconds, end.updates_per_second, c.particles);
-    o.lines.push_back(line);
-    return o;
+    return case_outcome(end, p, D, c.particles);
 }
 
 }  // namespace

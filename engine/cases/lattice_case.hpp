@@ -8,7 +8,6 @@
 // (Sedov's energy deposit). Its files and summary fields come from the driver alone.
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <optional>
 #include <string>
@@ -135,22 +134,7 @@ CaseOutcome run_lattice(const LatticeProblem<D>& problem, const io::Schema& sche
     LatticeCase<D> c{problem.name, schema, problem, {}, {}, 0, std::nullopt};
     StepContext<D> ctx;
     const RunEnd end = drive_case(c, ctx, p, opt);
-    CaseOutcome o;
-    o.failure = end.failure;
-    o.steps = end.steps;
-    o.wall_seconds = end.wall_seconds;
-    o.errors = c.errors;
-    char line[512];
-    std::snprintf(line, sizeof line, "%s: %s, %dD, %zu particles, %llu steps to t = %g in %.2f s (%.3g particle-updates/s)",
-                  p.source.c_str(), p.string("scheme").c_str(), D, c.particles,
-                  static_cast<unsigned long long>(end.steps), end.time, end.wall_seconds, end.updates_per_second);
-    o.lines.push_back(line);
-    if (c.errors) {
-        std::snprintf(line, sizeof line, "L1 against the exact solution: rho %.6f v %.6f p %.6f e %.6f (%zu particles)",
-                      c.errors->rho, c.errors->v, c.errors->p, c.errors->e, c.errors->particles);
-        o.lines.push_back(line);
-    }
-    return o;
+    return case_outcome(end, p, D, c.particles, c.errors);
 }
 
 // For `rsph converge`: level k doubles n k times.

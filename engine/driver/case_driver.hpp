@@ -17,12 +17,14 @@
 //   void write_final(const std::filesystem::path& dir);  files of a successful run
 //   void summarise(nlohmann::json& summary, const RunEnd&) const;  its fields of summary.json
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "cases/registry.hpp"
 #include "cases/run_summary.hpp"
 #include "cases/scheme_keys.hpp"
 #include "driver/restart.hpp"
@@ -43,6 +45,28 @@ struct RunEnd {
     double wall_seconds_before = 0.0;  // of the runs this one continues (--restart), up to their checkpoint
     double updates_per_second = 0.0;
 };
+
+// What the command line reports of a run of a case without a typed result of its own: the
+// failure, the counts, one line of what ran, and the errors against a reference if there are any.
+inline CaseOutcome case_outcome(const RunEnd& end, const io::Params& p, int dimension, std::size_t particles,
+                                const std::optional<ReferenceErrors>& errors = std::nullopt) {
+    CaseOutcome o;
+    o.failure = end.failure;
+    o.steps = end.steps;
+    o.wall_seconds = end.wall_seconds;
+    o.errors = errors;
+    char line[512];
+    std::snprintf(line, sizeof line, "%s: %s, %dD, %zu particles, %llu steps to t = %g in %.2f s (%.3g particle-updates/s)",
+                  p.source.c_str(), p.string("scheme").c_str(), dimension, particles,
+                  static_cast<unsigned long long>(end.steps), end.time, end.wall_seconds, end.updates_per_second);
+    o.lines.push_back(line);
+    if (errors) {
+        std::snprintf(line, sizeof line, "L1 against the exact solution: rho %.6f v %.6f p %.6f e %.6f (%zu particles)",
+                      errors->rho, errors->v, errors->p, errors->e, errors->particles);
+        o.lines.push_back(line);
+    }
+    return o;
+}
 
 template <class Case>
 RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params, const RunOptions& opt) {
