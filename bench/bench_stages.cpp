@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cases/lattice_box.hpp"
+#include "cases/scheme_keys.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "cases/shock_tube_run.hpp"
 #include "graph/step_graph.hpp"
@@ -22,10 +23,7 @@ using namespace rsph;
 
 // args: side (22, 46, 100 -> 1.06e4, 9.7e4, 1e6 particles), density jump (0/1)
 StepContext<3> box_3d(const benchmark::State& st, SchemeKind kind = SchemeKind::rsph, int order = 1) {
-    StepContext<3> ctx;
-    ctx.scheme.kind = kind;
-    ctx.scheme.gsph.order = order;
-    ctx.scheme.integrator = kind == SchemeKind::sph ? Integrator::euler : Integrator::time_centred;
+    auto ctx = make_context<3>(shared_params({"scheme=" + std::string(to_string(kind)), "gsph.order=" + std::to_string(order)}));
     LatticeBox b;
     b.n = static_cast<int>(st.range(0));
     b.density_jump = st.range(1) != 0;

@@ -1,7 +1,6 @@
 # Test 2 of Table 1 (Cao, Patra & Pitman): left rarefaction, contact, right shock; density falls across the contact.
 case: shock_tube
 description: "Table 1, Test 2: left rarefaction, contact, right shock; density falls across the contact"
-dimension: 1
 gamma: 1.4
 left:  {rho: 1.0, p: 1.0, v: 0}
 right: {rho: 0.5, p: 0.2, v: 0}

@@ -1,7 +1,6 @@
 # Test 3 of Table 1 (Cao, Patra & Pitman): double expansion.
 case: shock_tube
 description: "Table 1, Test 3: double expansion"
-dimension: 1
 gamma: 1.4
 left:  {rho: 2.0, p: 1.95, v: -1.0}
 right: {rho: 1.0, p: 1.95, v: 1.0}

@@ -1,7 +1,6 @@
 # Test 4 of Table 1 (Cao, Patra & Pitman): double shock.
 case: shock_tube
 description: "Table 1, Test 4: double shock"
-dimension: 1
 gamma: 1.4
 left:  {rho: 1.0, p: 2.4, v: 8.0}
 right: {rho: 0.5, p: 0.4, v: -0.25}

@@ -1,7 +1,6 @@
 # Test 5 of Table 1 (Cao, Patra & Pitman): two strong rarefactions, near vacuum at the centre (Sjogreen-like).
 case: shock_tube
 description: "Table 1, Test 5: two strong rarefactions, near vacuum at the centre (Sjogreen-like)"
-dimension: 1
 gamma: 1.4
 left:  {rho: 1.0, p: 0.4, v: -2.0}
 right: {rho: 1.0, p: 0.4, v: 2.0}

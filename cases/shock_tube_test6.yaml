@@ -1,7 +1,6 @@
 # Test 6 of Table 1 (Cao, Patra & Pitman): strong blast, pressure ratio 1e5.
 case: shock_tube
 description: "Table 1, Test 6: strong blast, pressure ratio 1e5"
-dimension: 1
 gamma: 1.4
 left:  {rho: 1.0, p: 1000.0, v: 0}
 right: {rho: 1.0, p: 0.01, v: 0}

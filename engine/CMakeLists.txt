@@ -27,6 +27,15 @@ add_library(rsph_engine STATIC
   cases/noh_case.cpp
   cases/sedov_case.cpp
 )
+# The step's stages once per dimension and kernel (graph/step_context.hpp), each its own
+# translation unit so that they compile in parallel; the list is kernels/kernel_table.hpp's.
+foreach(RSPH_KERNEL GaussianKernel CubicSplineKernel WendlandC2Kernel WendlandC4Kernel)
+  foreach(RSPH_DIM 1 2 3)
+    set(instance ${CMAKE_CURRENT_BINARY_DIR}/step_instances/${RSPH_KERNEL}_${RSPH_DIM}d.cpp)
+    configure_file(graph/step_instance.cpp.in ${instance} @ONLY)
+    target_sources(rsph_engine PRIVATE ${instance})
+  endforeach()
+endforeach()
 target_include_directories(rsph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rsph_engine SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rsph_engine

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/lattice_box.hpp"
+#include "cases/scheme_keys.hpp"
 #include "core/activity.hpp"
 #include "graph/step_graph.hpp"
 #include "io/limits.hpp"
@@ -24,21 +25,18 @@ double peak_rss_bytes() {
     return static_cast<double>(ru.ru_maxrss) * 1024.0;  // Linux reports KiB
 }
 
-template <int D>
+template <int D, class Kernel>
 int bench_dim(const BenchOptions& opt) {
-    StepContext<D> ctx;
-    if (opt.scheme == "sph") {
-        ctx.scheme.kind = SchemeKind::sph;
-        ctx.scheme.integrator = Integrator::euler;
-    } else if (opt.scheme == "gsph" || opt.scheme == "gsph2") {
-        ctx.scheme.kind = SchemeKind::gsph;
-        ctx.scheme.gsph.order = opt.scheme == "gsph2" ? 2 : 1;
-    } else if (opt.scheme == "rsph") {
-        ctx.scheme.kind = SchemeKind::rsph;
+    std::vector<std::string> sets{"kernel=" + opt.kernel};
+    if (opt.scheme == "sph" || opt.scheme == "gsph" || opt.scheme == "rsph") {
+        sets.push_back("scheme=" + opt.scheme);
+    } else if (opt.scheme == "gsph2") {
+        sets.insert(sets.end(), {"scheme=gsph", "gsph.order=2"});
     } else {
         throw io::ParamError("--scheme: unknown scheme '" + opt.scheme + "' (sph, gsph, gsph2, rsph)");
     }
-    ctx.block_graph = opt.graph == "blocks";
+    // the case keys' defaults, as in a run (cases/scheme_keys.hpp)
+    auto ctx = make_context<D, Kernel>(shared_params(sets));
     if (opt.pair_block > 0) ctx.pair_block = static_cast<std::size_t>(opt.pair_block);
     // The lattice counted in doubles and checked against the machine before it is allocated.
     const double side = std::max(2.0, std::round(std::pow(static_cast<double>(opt.n), 1.0 / D)));
@@ -47,7 +45,7 @@ int bench_dim(const BenchOptions& opt) {
         throw io::ParamError("--n " + io::count_text(static_cast<double>(opt.n)) + ": " + io::count_text(particles) +
                              " particles, more than the " + io::number_text(io::max_indexable_particles) +
                              " a run can index (32-bit neighbour lists)");
-    const double need = io::memory_bytes(D, ctx.density.h_factor, particles), have = io::physical_memory_bytes();
+    const double need = io::memory_bytes(D, ctx.density.h_factor * Kernel::support_factor / 3.0, particles), have = io::physical_memory_bytes();
     if (have > 0.0 && need > have)
         throw io::ParamError("--n " + io::count_text(static_cast<double>(opt.n)) + ": " + io::count_text(particles) +
                              " particles need about " + io::bytes_text(need) + " of memory, more than the " +
@@ -58,7 +56,7 @@ int bench_dim(const BenchOptions& opt) {
     activity::set("setting up the bench box (" + io::count_text(particles) + " particles)");
     make_lattice_box<D>(box, ctx);
 
-    StepGraph<StepContext<D>> graph(ctx);
+    StepGraph<StepContext<D, Kernel>> graph(ctx);
     ctx.dt_limit = 1e30;
     graph.run_step();  // warm-up: first tree, allocations
     ctx.timers = {};
@@ -76,12 +74,13 @@ int bench_dim(const BenchOptions& opt) {
     nlohmann::json j;
     j["dim"] = D;
     j["scheme"] = opt.scheme;
+    j["kernel"] = opt.kernel;
+    j["h_factor"] = ctx.density.h_factor;
     j["density_jump"] = opt.density_jump;
     j["particles"] = ctx.parts.size();
     j["mean_neighbours"] = neighbours;
     j["steps"] = opt.steps;
     j["threads"] = opt.threads;
-    j["graph"] = opt.graph;
     j["pair_block"] = ctx.pair_block;
     j["wall_seconds_per_step"] = wall / opt.steps;
     j["particle_updates_per_second"] = ups;
@@ -103,11 +102,18 @@ int bench_dim(const BenchOptions& opt) {
 
 }  // namespace
 
+template <int D>
+int bench_kernel(const BenchOptions& opt) {
+    const auto kind = parse_kernel_kind(opt.kernel);
+    if (!kind) throw io::ParamError("--kernel: unknown kernel '" + opt.kernel + "'");
+    return with_kernel<D>(*kind, [&]<class Kernel>() { return bench_dim<D, Kernel>(opt); });
+}
+
 int bench_command(const BenchOptions& opt) {
     switch (opt.dim) {
-        case 1: return bench_dim<1>(opt);
-        case 2: return bench_dim<2>(opt);
-        case 3: return bench_dim<3>(opt);
+        case 1: return bench_kernel<1>(opt);
+        case 2: return bench_kernel<2>(opt);
+        case 3: return bench_kernel<3>(opt);
     }
     throw std::invalid_argument("--dim must be 1, 2 or 3");
 }

@@ -7,10 +7,10 @@ struct BenchOptions {
     int dim = 3;
     long n = 100000;  // total particles (rounded to a whole lattice)
     std::string scheme = "rsph";  // sph | gsph | gsph2 | rsph
+    std::string kernel = "gaussian";  // the `kernel` key's values (kernels/kernel_table.hpp)
     int steps = 10;
     int threads = 0;
     bool density_jump = false;
-    std::string graph = "stages";  // stages | blocks (graph/step_graph.hpp, graph/block_step.hpp)
     long pair_block = 0;           // particles per pair block (0: pair_block_size); results do not depend on it
 };
 

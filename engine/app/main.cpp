@@ -130,7 +130,7 @@ int run_command(const fs::path& case_file, const std::vector<std::string>& sets,
             written += e.path().filename().string().starts_with("snapshot_") && e.path().extension() == ".h5";
     rsph::io::check_disk(params, estimate, out, written);
     rsph::activity::set("setting up the case (" + rsph::io::count_text(estimate.particles) + " particles, about " +
-                        rsph::io::bytes_text(rsph::io::memory_bytes(estimate.dimension, estimate.h_factor, estimate.particles)) +
+                        rsph::io::bytes_text(rsph::io::memory_bytes(estimate.dimension, estimate.memory_h_factor(), estimate.particles)) +
                         " estimated)");
     rsph::RunOptions opt;
     opt.out = out;
@@ -292,13 +292,12 @@ int main(int argc, char** argv) {
     bench->add_option("--dim", dim_text, "dimension (1 to 3)");
     bench->add_option("--n", n_text, "particles, rounded to a whole lattice (1 to 4294967295, 4e7 alike; the memory they need is checked)");
     bench->add_option("--scheme", bopt.scheme, "sph, gsph, gsph2 or rsph");
+    bench->add_option("--kernel", bopt.kernel, "gaussian, cubic_spline, wendland_c2 or wendland_c4, at its own h_factor");
     bench->add_option("--steps", steps_text, "timed steps after one warm-up step (1 to 1e9)");
     bench->add_option("--threads", threads_text, threads_help);
     bench->add_flag("--jump", bopt.density_jump, "Sod-like density jump at mid-x instead of uniform density");
     bench->add_option("--pair-block", pair_block_text,
                       "particles per block of the pair forces' pair-once evaluation (>= 1, default 2048; results do not depend on it)");
-    bench->add_option("--graph", bopt.graph, "task graph: stages (a barrier per stage) or blocks (dataflow over particle blocks)")
-        ->check(CLI::IsMember({"stages", "blocks"}));
 
     bool markdown = false;
     auto* keys = app.add_subcommand("keys", "list every case-file key of every case with its default and allowed values");

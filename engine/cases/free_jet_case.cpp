@@ -53,7 +53,7 @@ FreeJetSetup free_jet_from_params(const io::Params& p) {
     s.box_x = p.real("box.x");
     s.box_y = p.real("box.y");
     s.box_z = p.real("box.z");
-    s.h_factor = p.real("h_factor");
+    s.h_factor = h_factor_of(p);
     s.gravity = p.real("gravity");
     if (s.nozzle_radius < s.spacing) p.fail("nozzle.radius", "must be at least one particle spacing");
     if (2.0 * s.nozzle_radius >= std::min(s.box_x, s.box_y)) p.fail("nozzle.radius", "the nozzle must fit inside the bottom face");
@@ -67,13 +67,14 @@ io::RunEstimate free_jet_estimate(const io::Params& p, const FreeJetSetup& s) {
     e.count_key = "spacing";
     e.dimension = 3;
     e.h_factor = s.h_factor;
+    e.support_factor = support_factor_of(p);
     // The lattice of make_free_jet, counted in doubles, so that no key can wrap a count: the box's
     // cells and the ghost layers around them, and on top the inflow of t_end, but no more than a
     // box full of jet gas (the outlets let the gas out).
     const double dx = s.spacing;
     const double nx = std::max(1.0, std::round(s.box_x / dx)), ny = std::max(1.0, std::round(s.box_y / dx)),
                  nz = std::max(1.0, std::round(s.box_z / dx));
-    const double g = jet_ghost_layers(s.h_factor, GaussianKernel<3>::support_factor);
+    const double g = jet_ghost_layers(s.h_factor, support_factor_of(p));
     const double t_end = p.real("t_end");
     e.fluid = nx * ny * nz;
     const double injected =

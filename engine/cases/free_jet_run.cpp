@@ -10,6 +10,7 @@
 #include "boundary/velocity_inlet.hpp"
 #include "boundary/wall_states.hpp"
 #include "cases/free_jet_case.hpp"
+#include "cases/scheme_keys.hpp"
 #include "driver/case_driver.hpp"
 
 namespace rsph {
@@ -20,7 +21,8 @@ namespace {
 // h_factor 0.9 in 3D). Ghosts and inflow carry the density the sum gives, and every particle's e is
 // set so that its pressure is exactly the prescribed one: a box at rest then stays at rest. Wall
 // ghosts then mirror the balanced fluid.
-void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
+template <class Context>
+void balance_lattice_density(Context& ctx, const FreeJetSetup& setup) {
     ctx.prepare();
     auto& p = ctx.parts;
     std::size_t centre = p.size();
@@ -39,8 +41,8 @@ void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
             p.h[i] = p.h[centre];
         }
         p.p[i] = p.kind[i] == ParticleKind::inlet ? setup.jet_p : setup.ambient_p_at(p.x[i][2]);
-        p.e[i] = ctx.eos.internal_energy(p.rho[i], p.p[i]);
-        p.c[i] = ctx.eos.sound_speed(p.rho[i], p.p[i]);
+        p.e[i] = ctx.eos().internal_energy(p.rho[i], p.p[i]);
+        p.c[i] = ctx.eos().sound_speed(p.rho[i], p.p[i]);
     }
     ctx.stage_ghost_states();  // from the balanced fluid (prepare() set them before the balance)
 }
@@ -50,8 +52,9 @@ void balance_lattice_density(StepContext<3>& ctx, const FreeJetSetup& setup) {
 // adiabatic wall on the rest of the floor z = 0 (boundary/wall_states.hpp) and pressure outlets on
 // the other faces (boundary/outlet_buffer.hpp); the jet-front distance at every output time
 // (jet_front.csv) and the inflow counters.
+template <class Kernel>
 struct FreeJetCase {
-    using Context = StepContext<3>;
+    using Context = StepContext<3, Kernel>;
     static constexpr const char* name = "free_jet";
     FreeJetCase(const io::Params& p, FreeJetResult& r) : params(p), res(r) {}
     const io::Params& params;
@@ -67,8 +70,8 @@ struct FreeJetCase {
     io::UnitSystem units() const { return io::UnitSystem::si(); }
     void set_up(Context& ctx) {
         ctx.body_acceleration = Vec<3>(0.0, 0.0, -res.setup.gravity);
-        next_id = make_free_jet(res.setup, Context::kernel::support_factor, ctx.parts, ctx.box);
-        const int layers = jet_ghost_layers(res.setup.h_factor, Context::kernel::support_factor);
+        next_id = make_free_jet(res.setup, Kernel::support_factor, ctx.parts, ctx.box);
+        const int layers = jet_ghost_layers(res.setup.h_factor, Kernel::support_factor);
         inlet.axis = 2;
         inlet.position = 0.0;
         inlet.spacing = res.setup.spacing;
@@ -81,8 +84,8 @@ struct FreeJetCase {
         outlets.ambient_mass = [s = res.setup](const Vec<3>& x) { return s.ambient_rho_at(x[2]) * std::pow(s.spacing, 3); };
         // walls first: the outlet ghosts next to the floor read none of them
         ctx.ghost_states = [this, &ctx](Particles<3>& p, const NeighbourCandidates& cand) {
-            mirror_wall_states<3, Context::kernel>(p, ctx.box, cand, ctx.eos, ctx.body_acceleration);
-            outlets.states<Context::kernel>(p, ctx.box, cand, ctx.eos.gamma);
+            mirror_wall_states<3, Kernel>(p, ctx.box, cand, ctx.eos(), ctx.body_acceleration);
+            outlets.template states<Kernel>(p, ctx.box, cand, ctx.scheme.gamma);
         };
         res.max_particles = ctx.parts.size();
         ctx.boundaries = [this](Particles<3>& p) {
@@ -176,9 +179,11 @@ struct FreeJetCase {
 FreeJetResult run_free_jet(const io::Params& params, const FreeJetOptions& opt) {
     FreeJetResult res;
     res.setup = free_jet_from_params(params);
-    FreeJetCase c(params, res);
-    StepContext<3> ctx;
-    res.failure = drive_case(c, ctx, params, opt).failure;
+    res.failure = with_kernel<3>(kernel_of(params), [&]<class Kernel>() {
+                      FreeJetCase<Kernel> c(params, res);
+                      StepContext<3, Kernel> ctx;
+                      return drive_case(c, ctx, params, opt);
+                  }).failure;
     return res;
 }
 

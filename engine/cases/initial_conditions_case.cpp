@@ -69,7 +69,7 @@ Particles<D> ic_particles(const io::Params& p, const io::InitialConditions& ic, 
     const std::size_t n = ic.size();
     double volume = 1.0;
     for (int k = 0; k < D; ++k) volume *= box.hi[k] - box.lo[k];
-    const double h_mean = p.real("h_factor") * std::pow(volume / static_cast<double>(n), 1.0 / D);
+    const double h_mean = h_factor_of(p) * std::pow(volume / static_cast<double>(n), 1.0 / D);
     Particles<D> parts;
     parts.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -84,7 +84,7 @@ Particles<D> ic_particles(const io::Params& p, const io::InitialConditions& ic, 
                                      std::to_string(k) + " (" + io::number_text(x[k]) + ")");
         }
         const double h = ic.smoothing_lengths.empty() ? h_mean : ic.smoothing_lengths[i];
-        const double rho = ic.masses[i] * std::pow(p.real("h_factor") / h, D);  // a start; the density stage sums it
+        const double rho = ic.masses[i] * std::pow(h_factor_of(p) / h, D);  // a start; the density stage sums it
         parts.x[i] = box.wrap(x);
         parts.v[i] = v;
         parts.vhalf[i] = v;
@@ -100,9 +100,9 @@ Particles<D> ic_particles(const io::Params& p, const io::InitialConditions& ic, 
     return parts;
 }
 
-template <int D>
+template <int D, class Kernel>
 struct InitialConditionsCase {
-    using Context = StepContext<D>;
+    using Context = StepContext<D, Kernel>;
     static constexpr const char* name = "initial_conditions";
     InitialConditionsCase(const io::Params& p, const io::InitialConditions& i, std::filesystem::path f)
         : params(p), ic(i), file(std::move(f)) {}
@@ -139,10 +139,12 @@ struct InitialConditionsCase {
 template <int D>
 CaseOutcome run_dimension(const io::Params& p, const io::InitialConditions& ic, const std::filesystem::path& file,
                           const RunOptions& opt) {
-    InitialConditionsCase<D> c(p, ic, file);
-    StepContext<D> ctx;
-    const RunEnd end = drive_case(c, ctx, p, opt);
-    return case_outcome(end, p, D, c.particles);
+    return with_kernel<D>(kernel_of(p), [&]<class Kernel>() {
+        InitialConditionsCase<D, Kernel> c(p, ic, file);
+        StepContext<D, Kernel> ctx;
+        const RunEnd end = drive_case(c, ctx, p, opt);
+        return case_outcome(end, p, D, c.particles);
+    });
 }
 
 }  // namespace
@@ -153,7 +155,8 @@ io::RunEstimate initial_conditions_estimate(const io::Params& p) {
     io::RunEstimate e;
     e.count_key = "file";
     e.dimension = h.dimension;
-    e.h_factor = p.real("h_factor");
+    e.h_factor = h_factor_of(p);
+    e.support_factor = support_factor_of(p);
     e.fluid = static_cast<double>(h.particles);
     e.particles = e.fluid;
     e.snapshot_particles = e.fluid;

@@ -24,7 +24,7 @@ void make_lattice_box(const LatticeBox& b, Context& ctx) {
     ctx.box.periodic.fill(true);
     std::mt19937_64 rng(b.seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    const IdealGas eos = ctx.eos;
+    const IdealGas eos = ctx.eos();
     std::uint64_t id = 0;
     std::int64_t total = 1;
     for (int k = 0; k < D; ++k) total *= b.n;

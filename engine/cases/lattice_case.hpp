@@ -93,9 +93,9 @@ Particles<D> lay_lattice(const LatticeProblem<D>& pr, double h_factor, const Ide
 }
 
 // The case the driver runs: the lattice, no boundary layer, conserved totals in the summary.
-template <int D>
+template <int D, class Kernel>
 struct LatticeCase {
-    using Context = StepContext<D>;
+    using Context = StepContext<D, Kernel>;
     const char* name;
     const io::Schema& schema_;
     const LatticeProblem<D>& problem;
@@ -107,7 +107,7 @@ struct LatticeCase {
     io::UnitSystem units() const { return {}; }
     void set_up(Context& ctx) {
         ctx.box = problem.box;
-        ctx.parts = lay_lattice(problem, ctx.density.h_factor, ctx.eos);
+        ctx.parts = lay_lattice(problem, ctx.density.h_factor, ctx.eos());
         start = conserved_totals(ctx.parts);
     }
     void initialise(Context&) {}
@@ -131,10 +131,12 @@ struct LatticeCase {
 template <int D>
 CaseOutcome run_lattice(const LatticeProblem<D>& problem, const io::Schema& schema, const io::Params& p,
                         const RunOptions& opt) {
-    LatticeCase<D> c{problem.name, schema, problem, {}, {}, 0, std::nullopt};
-    StepContext<D> ctx;
-    const RunEnd end = drive_case(c, ctx, p, opt);
-    return case_outcome(end, p, D, c.particles, c.errors);
+    return with_kernel<D>(kernel_of(p), [&]<class Kernel>() {
+        LatticeCase<D, Kernel> c{problem.name, schema, problem, {}, {}, 0, std::nullopt};
+        StepContext<D, Kernel> ctx;
+        const RunEnd end = drive_case(c, ctx, p, opt);
+        return case_outcome(end, p, D, c.particles, c.errors);
+    });
 }
 
 // For `rsph converge`: level k doubles n k times.
@@ -163,7 +165,8 @@ inline io::RunEstimate lattice_estimate(const io::Params& p, int dimension, doub
     io::RunEstimate e;
     e.count_key = "n";
     e.dimension = dimension;
-    e.h_factor = p.real("h_factor");
+    e.h_factor = h_factor_of(p);
+    e.support_factor = support_factor_of(p);
     const double n = static_cast<double>(p.integer("n"));
     e.fluid = std::pow(n, dimension);
     e.particles = e.snapshot_particles = e.fluid;

@@ -12,7 +12,14 @@ void add_scheme_keys(io::Schema& s) {
     k.push_back(io::key("integrator", KeyType::string, "auto", "auto: euler for sph, time_centred (eq. 25) for gsph and rsph").one_of({"auto", "euler", "symplectic_euler", "time_centred"}));
     k.push_back(io::key("gamma", KeyType::real, "1.4", "ratio of specific heats of the ideal gas").greater_than(1.0).at_most(10.0));
     k.push_back(io::key("cfl", KeyType::real, "0.25", "dt = cfl * min h / vsig, vsig = c_a + c_b - 3 min(0, v_ab.x_ab/r)").greater_than(0.0).at_most(1.0));
-    k.push_back(io::key("h_factor", KeyType::real, "0.9", "h = h_factor * (m/rho)^(1/d), iterated with the density sum; at 0.5 the iteration fails within steps (h < 0 at step 4 of Test 1), at 3 the 3D free jet takes 12.6 kB per particle, 37 times the neighbours of 0.9").at_least(0.6).at_most(3.0));
+    std::vector<std::string> kernels;
+    std::string own;
+    for (const KernelKind kind : all_kernels) {
+        kernels.emplace_back(kernel_name(kind));
+        own += (own.empty() ? "" : ", ") + kernels.back() + " " + io::number_text(default_h_factor(kind));
+    }
+    k.push_back(io::key("kernel", KeyType::string, "gaussian", "smoothing kernel: gaussian (eqs. 19-20, support 3h), cubic_spline (M4), wendland_c2, wendland_c4 (Dehnen & Aly 2012; support 2h)").one_of(kernels));
+    k.push_back(io::key("h_factor", KeyType::real, "auto", "h = h_factor * (m/rho)^(1/d), iterated with the density sum; auto: the kernel's own (" + own + "); with the Gaussian at 0.5 the iteration fails within steps (h < 0 at step 4 of Test 1), at 3 the 3D free jet takes 12.6 kB per particle, 37 times the neighbours of 0.9").or_word("auto").at_least(0.6).at_most(3.0));
     k.push_back(io::key("kernel_gradient", KeyType::string, "calibrated", "calibrated: kernel gradients divided by their lattice error, so the SPH gradient of a linear field on a uniform lattice is exact (1.1 % at h_factor 0.9 in 1D); plain: eq. (20) as it is").one_of({"calibrated", "plain"}));
     k.push_back(io::key("h_tolerance", KeyType::real, "1e-10", "relative residual of the h-rho iteration").greater_than(0.0).at_most(0.1));
     k.push_back(io::key("h_max_iterations", KeyType::integer, "60", "iterations of the h-rho Newton solve (each is a density sum over every particle)").at_least(1.0).at_most(1000.0));
@@ -36,6 +43,15 @@ void add_scheme_keys(io::Schema& s) {
     k.push_back(io::key("limits.max_checkpoints", KeyType::real, "10000", "most checkpoints (t_end / checkpoint.interval)").at_least(1.0));
 }
 
+io::Params shared_params(const std::vector<std::string>& overrides) {
+    io::Schema schema;
+    schema.name = "shared keys";
+    add_scheme_keys(schema);
+    std::map<std::string, std::string> raw;
+    io::apply_overrides(raw, overrides, "shared keys");
+    return io::validate(raw, schema, "shared keys");
+}
+
 SchemeConfig scheme_from_params(const io::Params& p) {
     SchemeConfig c;
     c.kind = *parse_scheme_kind(p.string("scheme"));
@@ -55,9 +71,17 @@ SchemeConfig scheme_from_params(const io::Params& p) {
     return c;  // gradient_scale: configure_step() (it needs the kernel and h_factor)
 }
 
+KernelKind kernel_of(const io::Params& p) { return *parse_kernel_kind(p.string("kernel")); }
+
+double h_factor_of(const io::Params& p) {
+    return p.string("h_factor") == "auto" ? default_h_factor(kernel_of(p)) : p.real("h_factor");
+}
+
+double support_factor_of(const io::Params& p) { return support_factor(kernel_of(p)); }
+
 DensityParams density_from_params(const io::Params& p) {
     DensityParams d;
-    d.h_factor = p.real("h_factor");
+    d.h_factor = h_factor_of(p);
     d.tolerance = p.real("h_tolerance");
     d.max_iterations = static_cast<int>(p.integer("h_max_iterations"));
     return d;

@@ -18,7 +18,6 @@ const io::Schema& shock_tube_schema() {
         auto& k = s.keys;
         k.push_back(io::key("case", KeyType::string, std::nullopt, "case type").one_of({"shock_tube"}));
         k.push_back(io::key("description", KeyType::string, "", "free text, copied to summary.json"));
-        k.push_back(io::key("dimension", KeyType::integer, "1", "spatial dimension of the tube").one_of({"1"}));
         for (const char* side : {"left", "right"}) {
             const std::string sd = side;
             k.push_back(io::key(sd + ".rho", KeyType::real, std::nullopt, sd + " state density").greater_than(0.0));
@@ -50,7 +49,7 @@ ShockTubeSetup shock_tube_from_params(const io::Params& p) {
     s.x_max = p.real("x_max");
     s.x_interface = p.real("x_interface");
     s.mass = p.real("mass");
-    s.h_factor = p.real("h_factor");
+    s.h_factor = h_factor_of(p);
     s.boundary = p.string("boundary") == "periodic" ? TubeBoundary::periodic : TubeBoundary::far_field;
     s.match_density = p.boolean("match_density");
     if (!(s.x_max > s.x_min)) p.fail("x_max", "must be greater than x_min");
@@ -68,6 +67,7 @@ io::RunEstimate shock_tube_estimate(const io::Params& p, const ShockTubeSetup& s
     e.count_key = "mass";
     e.dimension = 1;
     e.h_factor = s.h_factor;
+    e.support_factor = support_factor_of(p);
     // The lattice spacing as make_shock_tube lays it, up to match_density's stretch (1 + 7e-4 at
     // h_factor 0.9): counted in doubles, so that no key can wrap a count.
     const double dxl = s.mass / s.left.rho, dxr = s.mass / s.right.rho;
@@ -76,7 +76,7 @@ io::RunEstimate shock_tube_estimate(const io::Params& p, const ShockTubeSetup& s
                                : std::floor((s.x_interface - s.x_min) / dxl);
     const double nr = periodic ? std::max(1.0, std::round((s.x_max - s.x_interface) / dxr))
                                : std::floor((s.x_max - s.x_interface) / dxr);
-    const double nb = periodic ? 0.0 : 2.0 * far_field_layers(s.h_factor, GaussianKernel<1>::support_factor);
+    const double nb = periodic ? 0.0 : 2.0 * far_field_layers(s.h_factor, support_factor_of(p));
     e.fluid = nl + nr;
     e.particles = e.fluid + nb;
     e.snapshot_particles = e.particles;

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "cases/scheme_keys.hpp"
 #include "cases/shock_tube_case.hpp"
 #include "driver/case_driver.hpp"
 #include "kernels/lattice_ratios.hpp"
@@ -33,8 +34,9 @@ std::string exact_profile_csv(const ShockTubeSetup& s, const Particles<1>& p, do
 // The shock tube as the case driver runs it: the lattices of make_shock_tube, closed by its
 // far-field particles (which keep their state) or by the periodic box; at the end the exact
 // profile (exact.csv) and the L1 errors of eq. (34).
+template <class Kernel>
 struct ShockTubeCase {
-    using Context = StepContext<1>;
+    using Context = StepContext<1, Kernel>;
     static constexpr const char* name = "shock_tube";
     explicit ShockTubeCase(ShockTubeResult& r) : res(r) {}
     ShockTubeResult& res;
@@ -43,8 +45,8 @@ struct ShockTubeCase {
     io::UnitSystem units() const { return {}; }
     void set_up(Context& ctx) {
         if (res.setup.match_density)
-            res.setup.spacing_factor = lattice_ratios<Context::kernel>(res.setup.h_factor).ratio;
-        ctx.parts = make_shock_tube(res.setup, Context::kernel::support_factor, ctx.box);
+            res.setup.spacing_factor = lattice_ratios<Kernel>(res.setup.h_factor).ratio;
+        ctx.parts = make_shock_tube(res.setup, Kernel::support_factor, ctx.box);
         res.start = conserved_totals(ctx.parts);
     }
     void initialise(Context&) {}
@@ -79,9 +81,11 @@ struct ShockTubeCase {
 ShockTubeResult run_shock_tube(const io::Params& params, const ShockTubeOptions& opt) {
     ShockTubeResult res;
     res.setup = shock_tube_from_params(params);
-    ShockTubeCase c(res);
-    StepContext<1> ctx;
-    const RunEnd end = drive_case(c, ctx, params, opt);
+    const RunEnd end = with_kernel<1>(kernel_of(params), [&]<class Kernel>() {
+        ShockTubeCase<Kernel> c(res);
+        StepContext<1, Kernel> ctx;
+        return drive_case(c, ctx, params, opt);
+    });
     res.failure = end.failure;  // a failure to write exact.csv comes after finish()
     return res;
 }

@@ -14,7 +14,6 @@ struct Box {
     Vec<D> hi = Vec<D>::Ones();
     std::array<bool, D> periodic{};
 
-    Vec<D> length() const { return hi - lo; }
 
     bool any_periodic() const {
         for (bool p : periodic)

@@ -5,7 +5,7 @@
 namespace rsph {
 
 struct IdealGas {
-    double gamma = 1.4;
+    double gamma;
 
     double pressure(double rho, double e) const { return (gamma - 1.0) * rho * e; }
     double internal_energy(double rho, double p) const { return p / ((gamma - 1.0) * rho); }

@@ -10,7 +10,4 @@ using Vec = Eigen::Matrix<double, D, 1>;
 template <int D>
 using Mat = Eigen::Matrix<double, D, D>;
 
-template <int D>
-concept SupportedDimension = (D == 1 || D == 2 || D == 3);
-
 }  // namespace rsph

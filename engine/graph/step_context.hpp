@@ -1,7 +1,8 @@
 #pragma once
-// Everything one time step reads and writes, and the stage bodies that the task graph runs.
-// Each stage is a thin call into stages/ or neighbours/; it only reads and writes the arrays
-// named in its comment.
+// Everything one time step reads and writes, and the stages that the task graph runs. Each stage
+// is a thin call into stages/ or neighbours/; it only reads and writes the arrays named in its
+// comment. The heavy stage bodies are in graph/step_stages.hpp, compiled once per dimension and
+// kernel (the explicit instantiations at the end of this file).
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -13,7 +14,7 @@
 #include "core/spatial_sort.hpp"
 #include "core/eos.hpp"
 #include "core/particles.hpp"
-#include "kernels/gaussian.hpp"
+#include "kernels/kernel_table.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
 #include "neighbours/neighbour_lists.hpp"
@@ -48,21 +49,19 @@ struct StepContext {
     using kernel = Kernel;
     static constexpr int dimension = D;
 
-    // configuration
+    // configuration: the physics from the case's keys (make_context(), cases/scheme_keys.hpp,
+    // the one place their defaults live); the rest are engine settings that change the work only
     Box<D> box;
-    IdealGas eos;
     SchemeConfig scheme;
     DensityParams density;
-    double cfl = 0.3;
+    double cfl = unset_parameter;
     std::uint64_t sort_interval = 16;  // steps between spatial sorts (0: never)
     // Keep the neighbour candidates over steps while their skin covers the motion (see
     // neighbours/candidates.hpp); false: query them afresh every step. Same results either way.
     bool reuse_neighbours = true;
     double rebuild_fraction = 0.05;  // rebuild all lists when more than this fraction was re-queried or is fast
     double max_widening = 4.0;       // rebuild when a particle moved more than this many skins since the build
-    std::size_t pair_block = pair_block_size;  // particles per block of the pair-once evaluation and the block graph
-    // The step as a dataflow over blocks (graph/block_step.hpp) instead of one barrier per stage.
-    bool block_graph = false;
+    std::size_t pair_block = pair_block_size;  // particles per block of the pair-once evaluation
     Vec<D> body_acceleration = Vec<D>::Zero();  // gravity on the fluid
     // The boundary layer, which the case owns (boundary/ holds the types it composes). Stages
     // know only fluid particles, which evolve, and ghosts, whose state and motion (vhalf) the
@@ -72,6 +71,7 @@ struct StepContext {
     // particles (which Particles::generation tracks).
     std::function<void(Particles<D>&, const NeighbourCandidates&)> ghost_states;
     bool has_ghost_states() const { return static_cast<bool>(ghost_states); }
+    IdealGas eos() const { return IdealGas{scheme.gamma}; }
     std::function<void(Particles<D>&)> boundaries;
     // Whether `boundaries` may move a particle further from where it was before the step than the
     // step itself did (then the neighbour lists are rebuilt after it, as their skin cannot tell).
@@ -115,39 +115,9 @@ struct StepContext {
     // count as fast) or the fastest moved more than max_widening skins (neighbours/candidates.hpp),
     // or always if reuse_neighbours is off; otherwise the lists are extended to the appended
     // particles and only the fast particles are re-queried.
-    void stage_neighbours() {
-        timed(Stage::neighbours, [&] {
-            if (sort_interval && step % sort_interval == 0) {
-                double hsum = 0.0;
-                for (double hi : parts.h) hsum += hi;
-                // Cells of a quarter support: a run of consecutive particles is a compact clump.
-                spatial_sort(parts, 0.25 * Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, parts.size()))));
-            }
-            bool rebuild = !reuse_neighbours || rebuild_next || !candidates.valid_for(parts.generation);
-            MotionSinceBuild motion;
-            if (!rebuild) {
-                candidates.extend(parts.size());
-                motion = motion_since_build(candidates);
-                rebuild = static_cast<double>(motion.fast) > rebuild_fraction * static_cast<double>(parts.size()) ||
-                          motion.max_moved > max_widening * candidates.min_skin;
-            }
-            if (rebuild) {
-                tree.build(parts.x, box);
-                query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
-                ++timers.neighbour_rebuilds;
-                rebuild_next = false;
-            } else {
-                tree.extend(parts.x);
-                refresh_fast<D, Kernel>(tree, parts, density.search_margin, motion, candidates);
-            }
-        });
-    }
+    void stage_neighbours();
     // reads x, m, e, dt (the last step's), candidates; writes h, dhdt, rho, p, c
-    void stage_density() {
-        timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos, dt)); });
-        stage_ghost_states();
-        prepared = true;
-    }
+    void stage_density();
     // reads x, h, rho, p, e, v of the fluid, candidates; writes the ghosts' state (the case's ghost_states)
     void stage_ghost_states() {
         if (!has_ghost_states()) return;
@@ -167,38 +137,21 @@ struct StepContext {
     // reads x, v, h, c, rho, p, id, kind, candidates; packs the partner records of the pair
     // forces (pair_work), completes the candidate lists with the extras and writes vsig, reading
     // the records' first line (stages/pairs_pass.hpp)
-    void stage_pairs() {
-        timed(Stage::pairs, [&] {
-            pack_partner_states<D, Kernel>(parts, scheme, pair_work.partners);
-            pair_work.current = true;
-            neighbour_stats = signal_speeds_and_extras<D, Kernel>(parts, pair_work.partners.data(), box, candidates, vsig);
-        });
-    }
+    void stage_pairs();
     // reads h, vsig; writes dt
-    void stage_timestep() {
-        timed(Stage::timestep, [&] { dt = std::min(cfl_time_step(parts, vsig, cfl), dt_limit); });
-    }
+    void stage_timestep();
     bool uses_gradients() const { return scheme.kind == SchemeKind::gsph && scheme.gsph.order == 2; }
     // reads x, v, m, rho, p, lists; writes gradients (GSPH order 2 only)
-    void stage_gradients() {
-        if (!uses_gradients()) return;
-        timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, candidates, gradients, scheme.gradient_scale); });
-    }
+    void stage_gradients();
     // One epsilon per step (Sec. 3.2), a pure function of the step number so restarts repeat it.
     double sample_epsilon() const {
         return riemann::sample_epsilon(scheme.rsph.sequence, step + 1, scheme.rsph.seed, scheme.rsph.sample_range);
     }
     // reads the partner records (pair_work, packed by the pairs stage; else packed here), m, v,
     // kind, gradients, lists, dt; writes a, vhalf, dedt
-    void stage_pair_forces() {
-        timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work,
-                                                                  uses_gradients() ? &gradients : nullptr, pair_block); });
-    }
+    void stage_pair_forces();
     // reads vhalf, a, dedt, dhdt; writes x, v, e, h, candidates.moved
-    void stage_integrate() {
-        timed(Stage::integrate, [&] { integrate(parts, box, dt, candidates.path_lengths()); });
-        finish_step();
-    }
+    void stage_integrate();
     void finish_step() {
         time += dt;
         ++step;
@@ -220,5 +173,13 @@ struct StepContext {
         stage_density();
     }
 };
+
+// Compiled in graph/step_instance.cpp.in for every dimension and every kernel of the table.
+#define RSPH_EXTERN_STEP_CONTEXT(K) \
+    extern template struct StepContext<1, K<1>>; \
+    extern template struct StepContext<2, K<2>>; \
+    extern template struct StepContext<3, K<3>>;
+RSPH_FOR_EACH_KERNEL(RSPH_EXTERN_STEP_CONTEXT)
+#undef RSPH_EXTERN_STEP_CONTEXT
 
 }  // namespace rsph

@@ -8,11 +8,9 @@
 // gradients depend only on the completed lists and run side by side; pair_forces
 // waits for both (RSPH samples at the step's dt, GSPH order 2 needs the gradients). Inside each node the
 // stage runs its own parallel loop. neighbours and density are skipped when the state is already
-// prepared (after an output). With ctx.block_graph the step runs as a dataflow over particle
-// blocks instead (graph/block_step.hpp).
+// prepared (after an output).
 #include <tbb/flow_graph.h>
 
-#include "graph/block_step.hpp"
 #include "graph/step_context.hpp"
 
 namespace rsph {
@@ -45,10 +43,6 @@ public:
     StepGraph& operator=(const StepGraph&) = delete;
 
     void run_step() {
-        if (ctx_.block_graph) {
-            run_block_step(ctx_);
-            return;
-        }
         neighbours_.try_put(msg());
         g_.wait_for_all();
     }

@@ -136,12 +136,12 @@ void check_run_estimate(const Params& p, const RunEstimate& e) {
         p.fail(key, e.count_detail + ", more than limits.max_particles = " + number_text(max_particles) +
                         limit_hint("limits.max_particles", e.particles));
 
-    const double need = memory_bytes(e.dimension, e.h_factor, e.particles);
+    const double need = memory_bytes(e.dimension, e.memory_h_factor(), e.particles);
     const double given = p.real("limits.max_memory");
     const double have = given > 0.0 ? given : physical_memory_bytes();
     if (have > 0.0 && need > have) {
         char each[128];
-        std::snprintf(each, sizeof each, "%.0f B each in %dD at h_factor %g, and %s", bytes_per_particle(e.dimension, e.h_factor),
+        std::snprintf(each, sizeof each, "%.0f B each in %dD at h_factor %g, and %s", bytes_per_particle(e.dimension, e.memory_h_factor()),
                       e.dimension, e.h_factor, bytes_text(base_bytes).c_str());
         p.fail(key, count_text(e.particles) + " particles need about " + bytes_text(need) + " of memory (" + each +
                         "), more than " +

@@ -25,6 +25,7 @@ struct RunEstimate {
     std::string count_detail;    // how, for the message ("166 fluid + 12 boundary particles")
     int dimension = 1;
     double h_factor = 0.9;
+    double support_factor = 3.0;  // of the kernel, in units of h
     double fluid = 0.0;          // fluid particles at the start
     double particles = 0.0;      // most particles at once, every kind
     double snapshot_particles = 0.0;  // particles per snapshot (the most)
@@ -35,6 +36,9 @@ struct RunEstimate {
     double t_end = 0.0;
 
     double t_end_steps() const { return t_end / dt; }
+    // The memory model's h_factor: that of the Gaussian (support 3h, with which it was measured)
+    // reaching as many neighbours as this kernel does at h_factor.
+    double memory_h_factor() const { return h_factor * support_factor / 3.0; }
 };
 
 // The fewest fluid particles a case may have.

@@ -88,8 +88,8 @@ void check_bounds(const KeySpec& k, double v, const std::string& source) {
     if (k.min && (k.min_exclusive ? !(v > *k.min) : !(v >= *k.min)))
         throw ParamError(message(source, k.path, std::string("must be ") + (k.min_exclusive ? "> " : ">= ") +
                                                      number_text(*k.min) + " (got " + number_text(v) + ")"));
-    if (k.max && (k.max_exclusive ? !(v < *k.max) : !(v <= *k.max)))
-        throw ParamError(message(source, k.path, std::string("must be ") + (k.max_exclusive ? "< " : "<= ") +
+    if (k.max && !(v <= *k.max))
+        throw ParamError(message(source, k.path, std::string("must be <= ") +
                                                      number_text(*k.max) + " (got " + number_text(v) + ")"));
 }
 
@@ -190,6 +190,10 @@ Params validate(const std::map<std::string, std::string>& raw, const Schema& sch
         } else {
             throw ParamError(message(source, k.path, "missing required key"));
         }
+        if (k.word && value == *k.word) {
+            p.values[k.path] = value;
+            continue;
+        }
         switch (k.type) {
             case KeyType::real: {
                 auto v = parse_real(value);
@@ -221,7 +225,12 @@ Params validate(const std::map<std::string, std::string>& raw, const Schema& sch
     return p;
 }
 
-double Params::real(const std::string& path) const { return *parse_real(values.at(path)); }
+double Params::real(const std::string& path) const {
+    const std::string& value = values.at(path);
+    const auto v = parse_real(value);
+    if (!v) throw std::logic_error("key '" + path + "' is '" + value + "', not a number");
+    return *v;
+}
 long Params::integer(const std::string& path) const { return *parse_integer(values.at(path)); }
 const std::string& Params::string(const std::string& path) const { return values.at(path); }
 bool Params::boolean(const std::string& path) const { return *parse_bool(values.at(path)); }
@@ -234,7 +243,10 @@ nlohmann::json Params::to_json(const Schema& schema) const {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& k : schema.keys) {
         switch (k.type) {
-            case KeyType::real: j[k.path] = real(k.path); break;
+            case KeyType::real:
+                if (k.word && string(k.path) == *k.word) j[k.path] = *k.word;
+                else j[k.path] = real(k.path);
+                break;
             case KeyType::integer: j[k.path] = integer(k.path); break;
             case KeyType::boolean: j[k.path] = boolean(k.path); break;
             case KeyType::string: j[k.path] = string(k.path); break;
@@ -249,7 +261,8 @@ std::string allowed(const KeySpec& k) {
     if (!k.choices.empty()) return join(k.choices, ", ");
     std::string a;
     if (k.min) a += std::string(k.min_exclusive ? "> " : ">= ") + number_text(*k.min);
-    if (k.max) a += (a.empty() ? "" : ", ") + std::string(k.max_exclusive ? "< " : "<= ") + number_text(*k.max);
+    if (k.max) a += (a.empty() ? "" : ", ") + std::string("<= ") + number_text(*k.max);
+    if (k.word) a += (a.empty() ? "" : ", ") + std::string("or ") + *k.word;
     return a.empty() ? "any" : a;
 }
 }  // namespace

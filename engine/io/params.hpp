@@ -24,12 +24,13 @@ struct KeySpec {
     std::optional<double> min;         // numeric bounds
     bool min_exclusive = false;
     std::optional<double> max;
-    bool max_exclusive = false;
+    std::optional<std::string> word;  // a numeric key may also take this word (h_factor: auto)
 
     KeySpec&& one_of(std::vector<std::string> c) && { choices = std::move(c); return std::move(*this); }
     KeySpec&& greater_than(double v) && { min = v; min_exclusive = true; return std::move(*this); }
     KeySpec&& at_least(double v) && { min = v; min_exclusive = false; return std::move(*this); }
-    KeySpec&& at_most(double v) && { max = v; max_exclusive = false; return std::move(*this); }
+    KeySpec&& at_most(double v) && { max = v; return std::move(*this); }
+    KeySpec&& or_word(std::string w) && { word = std::move(w); return std::move(*this); }
 };
 
 inline KeySpec key(std::string path, KeyType type, std::optional<std::string> default_value, std::string doc) {
@@ -72,7 +73,7 @@ public:
     std::string source;                         // file name, for messages
     std::map<std::string, std::string> values;  // every schema key, resolved
 
-    double real(const std::string& path) const;
+    double real(const std::string& path) const;  // throws std::logic_error on a key's word
     long integer(const std::string& path) const;
     const std::string& string(const std::string& path) const;
     bool boolean(const std::string& path) const;

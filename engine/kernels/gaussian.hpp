@@ -5,14 +5,14 @@
 //
 // exp(-q^2) is kernel_exp (kernels/kernel_exp.hpp): within 2 ulp of std::exp, and vectorisable.
 //
-// A kernel is a small stateless type: support(h), w(r, h), dw_dr(r, h), dw_dh(r, h), and array
-// forms of w and of w_and_dw_dh for the loops that vectorise (outlet ghosts, density sums).
-// Stages take the kernel as a template parameter, so a Wendland or cubic spline can replace it.
+// The contract it fulfils is kernels/kernel.hpp's SphKernel.
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <string_view>
 
 #include "core/vector_clones.hpp"
+#include "kernels/kernel.hpp"
 #include "kernels/kernel_exp.hpp"
 
 namespace rsph {
@@ -21,6 +21,9 @@ template <int D>
 struct GaussianKernel {
     static constexpr int dimension = D;
     static constexpr double support_factor = 3.0;  // |x - x'| <= 3h
+    // The paper's 0.9: 2 x 2.7 neighbours in 1D, 23 in 2D, 82 in 3D on a lattice.
+    static constexpr double default_h_factor = 0.9;
+    static constexpr std::string_view name = "gaussian";
 
     static double support(double h) { return support_factor * h; }
 
@@ -30,11 +33,8 @@ struct GaussianKernel {
     // initialiser may evaluate the kernel: their order across translation units is unspecified.)
     static double norm() { return norm_value; }
 
-    static double hpow(double h) {
-        if constexpr (D == 1) return h;
-        else if constexpr (D == 2) return h * h;
-        else return h * h * h;
-    }
+    static double hpow(double h) { return kernel_hpow<D>(h); }
+    static double w0(double h) { return norm() / hpow(h); }
 
     // eq. (19)
     static double w(double r, double h) {

@@ -32,6 +32,19 @@ struct NeighbourStats {
     std::size_t extras = 0;        // entries inserted this step, found from the partner's side
 };
 
+// The partner test, symmetric to the last bit: |x_ab|^2 < support(max(h_a, h_b))^2. Written as
+// a select, so that loops over candidates that apply it vectorise (stages/pairs_pass.hpp).
+template <class Kernel>
+bool within_support(double r2, double ha, double hb) {
+    const double s = Kernel::support(std::max(ha, hb));
+    return r2 < s * s;
+}
+
+// Two prescribed (non-fluid) particles do not interact: their states are set, not evolved.
+inline bool may_interact(ParticleKind a, ParticleKind b) {
+    return a == ParticleKind::fluid || b == ParticleKind::fluid;
+}
+
 // Where a visitor reads a particle's position, smoothing length, velocity and sound speed: the
 // particle arrays, or per-particle records that copy them (PackedPartners, stages/partner_state.hpp).
 template <int D>
@@ -49,15 +62,13 @@ template <int D, class Kernel, class F>
 void for_each_partner(const Particles<D>& parts, const Box<D>& box, const std::vector<std::uint32_t>& list,
                       std::size_t i, F&& f) {
     const auto& kind = parts.kind;
-    const bool i_fluid = kind[i] == ParticleKind::fluid;
     const double hi = parts.h[i];
     const Vec<D> xi = parts.x[i];
     for (const std::uint32_t j : list) {
-        if (j == i || (!i_fluid && kind[j] != ParticleKind::fluid)) continue;
+        if (j == i || !may_interact(kind[i], kind[j])) continue;
         const Vec<D> dx = box.displacement(xi, parts.x[j]);
         const double r2 = dx.squaredNorm();
-        const double s = Kernel::support(std::max(hi, parts.h[j]));
-        if (!(r2 < s * s)) continue;  // the square root only for partners
+        if (!within_support<Kernel>(r2, hi, parts.h[j])) continue;  // the square root only for partners
         f(j, dx, std::sqrt(r2));
     }
 }

@@ -9,6 +9,7 @@
 
 #include "riemann/primitive.hpp"
 #include "riemann/solver.hpp"
+#include "schemes/pair_value.hpp"
 
 namespace rsph {
 
@@ -53,6 +54,22 @@ inline void linear_interface_states(riemann::Primitive& L, riemann::Primitive& R
     R.rho = rr.rho - limited_slope(sR.rho, drho) * half;
     R.u = rr.u - limited_slope(sR.u, du) * half;
     R.p = rr.p - limited_slope(sR.p, dp) * half;
+}
+
+// The GSPH pair functions: order 1 from the particle states (with their wave inputs), order 2 from
+// the interface states of their limited slopes; L = left = b, R = right = a, r = |x_ab|.
+template <class Kernel>
+PairValue gsph_pair(const riemann::Primitive& L, const riemann::Primitive& R, const riemann::WaveInputs& wl,
+                    const riemann::WaveInputs& wr, const KernelTerm& kl, const KernelTerm& kr, double r, double gamma,
+                    riemann::SolverKind solver) {
+    return godunov_pair_value<Kernel>(gsph_star_state(L, R, wl, wr, gamma, solver), r, kl, kr);
+}
+
+template <class Kernel>
+PairValue gsph2_pair(riemann::Primitive L, riemann::Primitive R, const AxisSlopes& sl, const AxisSlopes& sr,
+                     const KernelTerm& kl, const KernelTerm& kr, double r, double gamma, riemann::SolverKind solver) {
+    linear_interface_states(L, R, sl, sr, r);
+    return godunov_pair_value<Kernel>(gsph_star_state(L, R, gamma, solver), r, kl, kr);
 }
 
 }  // namespace rsph

@@ -5,6 +5,7 @@
 // midpoint, so the scheme is Galilean invariant.
 #include "riemann/primitive.hpp"
 #include "riemann/solver.hpp"
+#include "schemes/pair_value.hpp"
 
 namespace rsph {
 
@@ -19,10 +20,12 @@ inline riemann::StarState rsph_sampled_state(riemann::Primitive L, riemann::Prim
     return {w.p, w.u + ubar};
 }
 
-inline riemann::StarState rsph_sampled_state(riemann::Primitive L, riemann::Primitive R, double gamma,
-                                             riemann::SolverKind solver, double r, double dt, double eps) {
-    return rsph_sampled_state(L, R, riemann::wave_inputs(L, gamma), riemann::wave_inputs(R, gamma), gamma, solver, r,
-                              dt, eps);
+// The RSPH pair function: L = left = b, R = right = a, r = |x_ab|, the step's dt and eps.
+template <class Kernel>
+PairValue rsph_pair(const riemann::Primitive& L, const riemann::Primitive& R, const riemann::WaveInputs& wl,
+                    const riemann::WaveInputs& wr, const KernelTerm& kl, const KernelTerm& kr, double r, double gamma,
+                    riemann::SolverKind solver, double dt, double eps) {
+    return godunov_pair_value<Kernel>(rsph_sampled_state(L, R, wl, wr, gamma, solver, r, dt, eps), r, kl, kr);
 }
 
 }  // namespace rsph

@@ -1,10 +1,12 @@
 #pragma once
 // The switches that select a scheme and its parameters (case keys `scheme`, `riemann`, `sph.*`,
-// `gsph.*`, `rsph.*`, `integrator`).
+// `gsph.*`, `rsph.*`, `integrator`). Their values come only from the keys (make_context(),
+// cases/scheme_keys.hpp); the schema holds the defaults.
 #include <cstdint>
 #include <optional>
 #include <string_view>
 
+#include "core/unset.hpp"
 #include "riemann/sequence.hpp"
 #include "riemann/solver.hpp"
 
@@ -33,39 +35,31 @@ inline std::optional<Integrator> parse_integrator(std::string_view s) {
     if (s == "time_centred") return Integrator::time_centred;
     return std::nullopt;
 }
-inline std::string_view to_string(Integrator k) {
-    switch (k) {
-        case Integrator::euler: return "euler";
-        case Integrator::symplectic_euler: return "symplectic_euler";
-        case Integrator::time_centred: return "time_centred";
-    }
-    return "?";
-}
 
 enum class SphEnergyForm { symmetric, own_pressure };
 
 struct SphParams {
-    double alpha = 1.0;  // eq. (17)
-    double beta = 2.0;
-    double eta = 0.1;    // eq. (18)
+    double alpha = unset_parameter;  // eq. (17)
+    double beta = unset_parameter;
+    double eta = unset_parameter;    // eq. (18)
     SphEnergyForm energy_form = SphEnergyForm::symmetric;  // eq. (11); see schemes/sph.hpp
 };
 
 struct GsphParams {
-    int order = 1;  // 1: piecewise constant states, 2: piecewise linear (Inutsuka 2002)
+    int order = 0;  // 1: piecewise constant states, 2: piecewise linear (Inutsuka 2002)
 };
 
 struct RsphParams {
     riemann::SequenceKind sequence = riemann::SequenceKind::van_der_corput;
     std::uint64_t seed = 0;
-    double sample_range = 0.6;  // w: epsilon in [-w, w]
+    double sample_range = unset_parameter;  // w: epsilon in [-w, w]
 };
 
 struct SchemeConfig {
     SchemeKind kind = SchemeKind::rsph;
     riemann::SolverKind solver = riemann::SolverKind::hllc;
     Integrator integrator = Integrator::time_centred;
-    double gamma = 1.4;
+    double gamma = unset_parameter;  // of the ideal gas (StepContext::eos())
     SphParams sph;
     GsphParams gsph;
     RsphParams rsph;
@@ -73,7 +67,7 @@ struct SchemeConfig {
     // this: 1 for `kernel_gradient: plain`, the inverse of the kernel's lattice gradient ratio for
     // `calibrated` (kernels/lattice_ratios.hpp), so that the discrete gradient of a linear field
     // on a uniform lattice is exact.
-    double gradient_scale = 1.0;
+    double gradient_scale = unset_parameter;
 };
 
 }  // namespace rsph

@@ -1,7 +1,8 @@
 #pragma once
 // Standard SPH pair interaction, eqs. (10)-(11) with Monaghan's viscosity, eqs. (17)-(18).
 // Pure functions of one pair; callers pass the pair in canonical order so both particles of the
-// pair get bitwise the same coefficient.
+// pair get bitwise the same coefficient (schemes/pair_value.hpp).
+#include "schemes/pair_value.hpp"
 #include "schemes/scheme_config.hpp"
 
 namespace rsph {
@@ -27,14 +28,24 @@ inline double sph_pair_coefficient(const SphSide& a, const SphSide& b, double pi
     return (a.p / (a.rho * a.rho) + b.p / (b.rho * b.rho) + pi) * dw;
 }
 
-// Energy rate factor of particle a for one pair, to be multiplied by m_b v_ab . x_ab / r.
-//   symmetric (eq. 11):  0.5 (p_a/rho_a^2 + p_b/rho_b^2 + Pi_ab) dW/dr
-//   own_pressure:        (p_a/rho_a^2 + Pi_ab/2) dW/dr  (Monaghan 1992). Both conserve total energy;
-// the second cools a particle only through its own pressure, so e stays positive where a huge
-// pressure jump meets a cold gas (Test 6), where eq. (11) drives the cold side negative.
-inline double sph_energy_factor(const SphSide& a, const SphSide& b, double pi, double dw, SphEnergyForm form) {
-    if (form == SphEnergyForm::symmetric) return 0.5 * sph_pair_coefficient(a, b, pi, dw);
-    return (a.p / (a.rho * a.rho) + 0.5 * pi) * dw;
+// The SPH pair function: a = right, b = left, vx = v_ab . x_ab, r = |x_ab|.
+template <class Kernel>
+PairValue sph_pair(const SphSide& a, const SphSide& b, double vx, double r, const SphParams& prm, double gradient_scale) {
+    const double pi = monaghan_viscosity(a, b, vx, r * r, prm);
+    const double dw = Kernel::dw_dr(r, 0.5 * (a.h + b.h)) * gradient_scale;
+    return {sph_pair_coefficient(a, b, pi, dw), 0.0, pi, dw};
+}
+
+// One pair's term of de_i/dt, eq. (11): m_j sign (v_i - v_j) . axis times
+//   symmetric:    0.5 (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) dW/dr  (half the pair coefficient)
+//   own_pressure: (p_i/rho_i^2 + Pi_ij/2) dW/dr (Monaghan 1992), `own` = p_i/rho_i^2.
+// Both conserve total energy; the second cools a particle only through its own pressure, so e
+// stays positive where a huge pressure jump meets a cold gas (Test 6), where eq. (11) drives the
+// cold side negative.
+inline double sph_energy_term(const PairValue& v, double m_j, double sign, double vij_axis, double own,
+                              SphEnergyForm form) {
+    const double factor = form == SphEnergyForm::symmetric ? 0.5 * v.coef : (own + 0.5 * v.viscosity) * v.dw;
+    return m_j * sign * vij_axis * factor;
 }
 
 }  // namespace rsph

@@ -22,17 +22,19 @@
 #include "core/eos.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "core/unset.hpp"
 #include "core/vector_clones.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
 
 namespace rsph {
 
+// h_factor, tolerance and max_iterations from the keys (make_context()); the margin is the engine's.
 struct DensityParams {
-    double h_factor = 0.9;      // h = h_factor (m/rho)^(1/d); see docs/design.md, "Smoothing length"
-    double tolerance = 1e-10;   // relative residual of the h-rho relation
-    int max_iterations = 60;
-    double search_margin = 1.05; // candidate radius = margin * support(h)
+    double h_factor = unset_parameter;   // h = h_factor (m/rho)^(1/d); see docs/design.md, "Smoothing length"
+    double tolerance = unset_parameter;  // relative residual of the h-rho relation
+    int max_iterations = 0;
+    double search_margin = 1.05;         // candidate radius = margin * support(h)
 };
 
 struct DensityDiagnostics {
@@ -154,7 +156,7 @@ private:
             }
             double drho_dh = 0.0;
             rho = 0.0;
-            const double inv_h = 1.0 / h, w0 = Kernel::norm() / Kernel::hpow(h);
+            const double inv_h = 1.0 / h, w0 = Kernel::w0(h);
             Kernel::w_and_dw_dh(s.r.data(), nl, inv_h, w0, s.w.data(), s.dwdh.data());
             for (std::size_t k = 0; k < nl; ++k) {
                 rho += s.m[k] * s.w[k];
@@ -222,7 +224,7 @@ private:
     KdTree<D>& tree_;
     NeighbourCandidates& cand_;
     const DensityParams& prm_;
-    const IdealGas& eos_;
+    const IdealGas eos_;
     const double dt_moved_;  // the step the particles moved since the last solve (0: none)
     // > 0: the radius particle a's list must cover before it can be solved (its list is
     // re-queried); < 0: re-queried, solved

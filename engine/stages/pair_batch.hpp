@@ -2,11 +2,10 @@
 // The pairs one particle evaluates in the pair-force stage, gathered into columns (one array per
 // input, one row per pair, in canonical order: left = b = lower ID, right = a) and evaluated in
 // one loop with no indirection and no branch, which the compiler vectorises (two pairs per SSE2
-// instruction, four in the AVX2 clone: core/vector_clones.hpp). The loop calls the same pair
-// functions as pair_interaction() (schemes/, riemann/, kernels/), so each pair's numbers are
-// bitwise the same either way (tested); what changes is that the divisions, square roots and
-// exponentials of independent pairs overlap in the pipeline instead of waiting on each other: one
-// HLLC solve is a chain of four divisions and a root.
+// instruction, four in the AVX2 clone: core/vector_clones.hpp). Each row is one call of the
+// scheme's pair function (schemes/: sph_pair, gsph_pair, gsph2_pair, rsph_pair); batching only
+// lets the divisions, square roots and exponentials of independent pairs overlap in the pipeline
+// instead of waiting on each other (one HLLC solve is a chain of four divisions and a root).
 //
 // Vectorised: SPH, and GSPH/RSPH with the HLLC solver (orders 1 and 2). The Roe and exact
 // solvers take the same path, with the solver chosen per row, and run scalar.
@@ -41,7 +40,7 @@ struct PairBatch {
     Sides sqrt_rho, c2;       // the other wave inputs (GSPH order 1, RSPH)
     Sides slope_rho, slope_u, slope_p;  // along the axis (GSPH order 2)
     Sides inv_h, k;           // KernelTerm (GSPH, RSPH)
-    Column coef, ustar, viscosity, dw;  // results: see PairInteraction
+    Column coef, ustar, viscosity, dw;  // results: PairValue (schemes/pair_value.hpp)
 
     // Room for n rows, the old ones kept; rows = 0 again for the next particle is the caller's.
     void reserve(std::size_t n) {
@@ -70,6 +69,19 @@ inline void for_each_row(std::size_t n, Row&& row) {
     for (std::size_t k = 0; k < n; ++k) row(k);
 }
 
+// The loop over rows storing `pair(k)`, row k's PairValue.
+template <class Pair>
+inline void store_rows(PairBatch& B, Pair&& pair) {
+    double *coef = B.coef.data(), *ustar = B.ustar.data(), *visc = B.viscosity.data(), *dw = B.dw.data();
+    for_each_row(B.rows, [&](std::size_t k) {
+        const PairValue v = pair(k);
+        coef[k] = v.coef;
+        ustar[k] = v.ustar;
+        visc[k] = v.viscosity;
+        dw[k] = v.dw;
+    });
+}
+
 // The row loops are functions of their own (noinline) with everything they call inlined
 // (flatten): a call left in the loop, which the inliner's size limits leave in a large
 // translation unit, stops the vectoriser.
@@ -81,36 +93,22 @@ template <class Kernel>
     const double* vx = B.vx.data();
     const double *rho0 = B.rho[0].data(), *rho1 = B.rho[1].data(), *p0 = B.p[0].data(), *p1 = B.p[1].data();
     const double *c0 = B.c[0].data(), *c1 = B.c[1].data(), *h0 = B.h[0].data(), *h1 = B.h[1].data();
-    double *coef = B.coef.data(), *visc = B.viscosity.data(), *dw = B.dw.data(), *ustar = B.ustar.data();
-    for_each_row(B.rows, [&](std::size_t k) {
-        const SphSide sa{rho1[k], p1[k], c1[k], h1[k]};
-        const SphSide sb{rho0[k], p0[k], c0[k], h0[k]};
-        const double pi = monaghan_viscosity(sa, sb, vx[k], r[k] * r[k], prm);
-        const double w = Kernel::dw_dr(r[k], 0.5 * (sa.h + sb.h)) * gradient_scale;
-        visc[k] = pi;
-        dw[k] = w;
-        coef[k] = sph_pair_coefficient(sa, sb, pi, w);
-        ustar[k] = 0.0;
+    store_rows(B, [&](std::size_t k) {
+        return sph_pair<Kernel>({rho1[k], p1[k], c1[k], h1[k]}, {rho0[k], p0[k], c0[k], h0[k]}, vx[k], r[k], prm,
+                                gradient_scale);
     });
 }
 
-// GSPH/RSPH: `state(L, R, k)` gives row k's (p*, u*) from its axis states; eq. (23)'s kernel term
-// grad W(h_a)/rho_a^2 + grad W(h_b)/rho_b^2 multiplies p*.
-template <class Kernel, class State>
-[[gnu::noinline, gnu::flatten, RSPH_VECTOR_CLONES]] void evaluate_riemann_rows(PairBatch& B, State&& state) {
-    const double* r = B.r.data();
+// GSPH/RSPH: `pair(L, R, kl, kr, k)` is the scheme's pair function of row k's axis states and
+// kernel factors.
+template <class Pair>
+[[gnu::noinline, gnu::flatten, RSPH_VECTOR_CLONES]] void evaluate_riemann_rows(PairBatch& B, Pair&& pair) {
     const double *rho0 = B.rho[0].data(), *rho1 = B.rho[1].data(), *u0 = B.u[0].data(), *u1 = B.u[1].data();
     const double *p0 = B.p[0].data(), *p1 = B.p[1].data();
     const double *ih0 = B.inv_h[0].data(), *ih1 = B.inv_h[1].data(), *k0 = B.k[0].data(), *k1 = B.k[1].data();
-    double *coef = B.coef.data(), *ustar = B.ustar.data(), *visc = B.viscosity.data(), *dw = B.dw.data();
-    for_each_row(B.rows, [&](std::size_t k) {
-        const riemann::StarState s = state(riemann::Primitive{rho0[k], u0[k], p0[k]},
-                                           riemann::Primitive{rho1[k], u1[k], p1[k]}, k);
-        const double g = Kernel::dw_dr(r[k], ih1[k], k1[k]) + Kernel::dw_dr(r[k], ih0[k], k0[k]);
-        coef[k] = s.p * g;
-        ustar[k] = s.u;
-        visc[k] = 0.0;
-        dw[k] = 0.0;
+    store_rows(B, [&](std::size_t k) {
+        return pair(riemann::Primitive{rho0[k], u0[k], p0[k]}, riemann::Primitive{rho1[k], u1[k], p1[k]},
+                    KernelTerm{ih0[k], k0[k]}, KernelTerm{ih1[k], k1[k]}, k);
     });
 }
 
@@ -123,21 +121,23 @@ void evaluate_riemann_rows(PairBatch& B, const SchemeConfig& cfg, double dt, dou
     const double* r = B.r.data();
     const double *sr0 = B.sqrt_rho[0].data(), *sr1 = B.sqrt_rho[1].data(), *c20 = B.c2[0].data(),
                  *c21 = B.c2[1].data(), *c0 = B.c[0].data(), *c1 = B.c[1].data();
+    using riemann::Primitive;
     if (cfg.kind == SchemeKind::gsph && cfg.gsph.order == 2) {
         const double *sd0 = B.slope_rho[0].data(), *sd1 = B.slope_rho[1].data(), *su0 = B.slope_u[0].data(),
                      *su1 = B.slope_u[1].data(), *sp0 = B.slope_p[0].data(), *sp1 = B.slope_p[1].data();
-        evaluate_riemann_rows<Kernel>(B, [&](riemann::Primitive L, riemann::Primitive R, std::size_t k) {
-            linear_interface_states(L, R, {sd0[k], su0[k], sp0[k]}, {sd1[k], su1[k], sp1[k]}, r[k]);
-            return gsph_star_state(L, R, gamma, solver_of());
+        evaluate_riemann_rows(B, [&](Primitive L, Primitive R, KernelTerm kl, KernelTerm kr, std::size_t k) {
+            return gsph2_pair<Kernel>(L, R, {sd0[k], su0[k], sp0[k]}, {sd1[k], su1[k], sp1[k]}, kl, kr, r[k], gamma,
+                                      solver_of());
         });
     } else if (cfg.kind == SchemeKind::gsph) {
-        evaluate_riemann_rows<Kernel>(B, [&](riemann::Primitive L, riemann::Primitive R, std::size_t k) {
-            return gsph_star_state(L, R, {sr0[k], c20[k], c0[k]}, {sr1[k], c21[k], c1[k]}, gamma, solver_of());
+        evaluate_riemann_rows(B, [&](Primitive L, Primitive R, KernelTerm kl, KernelTerm kr, std::size_t k) {
+            return gsph_pair<Kernel>(L, R, {sr0[k], c20[k], c0[k]}, {sr1[k], c21[k], c1[k]}, kl, kr, r[k], gamma,
+                                     solver_of());
         });
     } else {
-        evaluate_riemann_rows<Kernel>(B, [&](riemann::Primitive L, riemann::Primitive R, std::size_t k) {
-            return rsph_sampled_state(L, R, {sr0[k], c20[k], c0[k]}, {sr1[k], c21[k], c1[k]}, gamma, solver_of(), r[k], dt,
-                                      eps);
+        evaluate_riemann_rows(B, [&](Primitive L, Primitive R, KernelTerm kl, KernelTerm kr, std::size_t k) {
+            return rsph_pair<Kernel>(L, R, {sr0[k], c20[k], c0[k]}, {sr1[k], c21[k], c1[k]}, kl, kr, r[k], gamma,
+                                     solver_of(), dt, eps);
         });
     }
 }

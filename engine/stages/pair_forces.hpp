@@ -1,8 +1,8 @@
 #pragma once
-// Pair forces: each particle gathers over its partners. A pair's interaction is a pure function of
-// the pair taken in canonical order (left = lower ID = b, right = higher ID = a, axis from b to a,
-// eq. 26), so both particles of a pair compute bitwise the same numbers: momentum (and, with the
-// time-centred update, energy) is conserved to round-off.
+// Pair forces: each particle gathers over its partners. A pair's interaction is its scheme's pair
+// function (schemes/pair_value.hpp) of the pair taken in canonical order, so both particles of a
+// pair compute bitwise the same numbers: momentum (and, with the time-centred update, energy) is
+// conserved to round-off.
 //
 // Each pair is evaluated once where both particles lie in the same block of consecutive
 // (spatially sorted) particles: the lower one computes it and leaves it in the higher one's inbox,
@@ -36,81 +36,8 @@
 namespace rsph {
 
 template <int D>
-struct PairInteraction {
-    Vec<D> axis;       // unit vector from left to right
-    double coef;       // acceleration of right = -m_left * coef * axis; of left = +m_right * coef * axis
-    double ustar;      // v* . axis (GSPH/RSPH)
-    double viscosity;  // Pi_ab (SPH)
-    double dw;         // dW/dr(r, (h_a + h_b)/2) (SPH)
-};
-
-template <int D>
 AxisSlopes axis_slopes(const PrimitiveGradients<D>& grad, std::size_t i, const Vec<D>& axis) {
     return {grad.rho[i].dot(axis), axis.dot(grad.v[i] * axis), grad.p[i].dot(axis)};
-}
-
-// particle_wave_inputs() and particle_kernel_term() (stages/partner_state.hpp) of every particle,
-// as separate arrays: the inputs of the scalar pair function below.
-template <int D>
-void compute_wave_inputs(const Particles<D>& parts, double gamma, std::vector<riemann::WaveInputs>& waves) {
-    waves.resize(parts.size());
-    parallel_for(parts.size(), [&](std::size_t i) { waves[i] = particle_wave_inputs(parts, i, gamma); });
-}
-
-template <int D, class Kernel>
-void compute_kernel_terms(const Particles<D>& parts, std::vector<KernelTerm>& terms, double gradient_scale) {
-    terms.resize(parts.size());
-    parallel_for(parts.size(), [&](std::size_t i) { terms[i] = particle_kernel_term<D, Kernel>(parts, i, gradient_scale); });
-}
-
-// The interaction of the pair (b = left, a = right), one pair at a time: the stage itself
-// evaluates pairs in batches (stages/pair_batch.hpp), which are tested bitwise against this.
-// Callers pass the canonical order and dx = x_a - x_b (minimum image), r = |dx|.
-// `waves`: per-particle wave inputs where pair_states_are_particle_states(cfg), else null;
-// `terms`: per-particle kernel factors (GSPH/RSPH), else null; `grad`: the gradients (GSPH order 2).
-template <int D, class Kernel>
-PairInteraction<D> pair_interaction(const Particles<D>& parts, const SchemeConfig& cfg, double dt, double eps,
-                                    std::uint32_t b, std::uint32_t a, const Vec<D>& dx, double r,
-                                    const riemann::WaveInputs* waves = nullptr,
-                                    const KernelTerm* terms = nullptr,
-                                    const PrimitiveGradients<D>* grad = nullptr) {
-    PairInteraction<D> out;
-    out.axis = dx / r;
-    if (cfg.kind == SchemeKind::sph) {
-        const double vx = (parts.v[a] - parts.v[b]).dot(dx);
-        const SphSide sa{parts.rho[a], parts.p[a], parts.c[a], parts.h[a]};
-        const SphSide sb{parts.rho[b], parts.p[b], parts.c[b], parts.h[b]};
-        out.viscosity = monaghan_viscosity(sa, sb, vx, r * r, cfg.sph);
-        out.dw = Kernel::dw_dr(r, 0.5 * (sa.h + sb.h)) * cfg.gradient_scale;
-        out.coef = sph_pair_coefficient(sa, sb, out.viscosity, out.dw);
-        out.ustar = 0.0;
-        return out;
-    }
-    // eqs. (27)-(33): left = b, right = a
-    riemann::Primitive L{parts.rho[b], parts.v[b].dot(out.axis), parts.p[b]};
-    riemann::Primitive R{parts.rho[a], parts.v[a].dot(out.axis), parts.p[a]};
-    riemann::StarState s;
-    if (waves) {
-        s = cfg.kind == SchemeKind::gsph
-                ? gsph_star_state(L, R, waves[b], waves[a], cfg.gamma, cfg.solver)
-                : rsph_sampled_state(L, R, waves[b], waves[a], cfg.gamma, cfg.solver, r, dt, eps);
-    } else if (cfg.kind == SchemeKind::gsph) {
-        if (cfg.gsph.order == 2)
-            linear_interface_states(L, R, axis_slopes(*grad, b, out.axis), axis_slopes(*grad, a, out.axis), r);
-        s = gsph_star_state(L, R, cfg.gamma, cfg.solver);
-    } else {
-        s = rsph_sampled_state(L, R, cfg.gamma, cfg.solver, r, dt, eps);
-    }
-    // eq. (23): p* [grad W(h_a)/rho_a^2 + grad W(h_b)/rho_b^2]
-    const double g = terms ? Kernel::dw_dr(r, terms[a].inv_h, terms[a].k) + Kernel::dw_dr(r, terms[b].inv_h, terms[b].k)
-                           : (Kernel::dw_dr(r, parts.h[a]) / (parts.rho[a] * parts.rho[a]) +
-                              Kernel::dw_dr(r, parts.h[b]) / (parts.rho[b] * parts.rho[b])) *
-                                 cfg.gradient_scale;
-    out.coef = s.p * g;
-    out.ustar = s.u;
-    out.viscosity = 0.0;
-    out.dw = 0.0;
-    return out;
 }
 
 // Particles per block of the pair-once evaluation: large enough that most pairs fall inside one
@@ -119,19 +46,13 @@ inline constexpr std::size_t pair_block_size = 2048;
 
 namespace detail {
 
-// What the higher particle of an in-block pair needs besides the axis (which it recomputes
-// bitwise from its own displacement).
-struct PairValue {
-    double coef, ustar, viscosity, dw;
-};
-
 template <int D>
 struct PairEntry {
     static constexpr std::uint32_t from_inbox = ~std::uint32_t{0};
     std::uint32_t j;
     double sign;  // +1: this particle is the right one of the pair
     Vec<D> axis;
-    PairValue value;
+    PairValue value;    // what the higher particle of an in-block pair reads from its inbox
     std::uint32_t row;  // its row in the batch, or from_inbox
     bool deliver;       // leave the value in j's inbox (j a higher particle of the same block)
 };
@@ -201,8 +122,8 @@ public:
             w.entries.clear();
             batch.reserve(nb.list[i].size());
             batch.rows = 0;
-            // The partner test of for_each_partner() (i is fluid, so every j but i may interact),
-            // on the packed states.
+            // The partner test (neighbours/neighbour_lists.hpp; i is fluid, so every j but i may
+            // interact), on the packed states.
             const Vec<D> xi = parts.x[i];
             const double hi = parts.h[i];
             const std::uint64_t idi = parts.id[i];
@@ -211,8 +132,7 @@ public:
                 const PartnerState<D>& q = ps_[j];
                 const Vec<D> dx = box_.displacement(xi, q.x);
                 const double r2 = dx.squaredNorm();
-                const double s = Kernel::support(std::max(hi, q.h));
-                if (!(r2 < s * s)) continue;
+                if (!within_support<Kernel>(r2, hi, q.h)) continue;
                 const double r = std::sqrt(r2);
                 // The pair's orientation is a coin toss per partner: kept out of branches (a
                 // multiplication by +-1 is exact, so dxc is bitwise dx or -dx).
@@ -242,20 +162,13 @@ public:
             const Vec<D> vstar = parts.v[i] + (f_ * dt) * acc;
             double de = 0.0;
             if (sph) {
-                // sph_energy_factor() without its divisions: the symmetric form is half the pair
-                // coefficient (the same sum, its two pressure terms swapped, so bitwise equal);
-                // the own-pressure form needs only p_i / rho_i^2, the same for every pair.
-                const bool symmetric = cfg.sph.energy_form == SphEnergyForm::symmetric;
                 const double own = parts.p[i] / (parts.rho[i] * parts.rho[i]);
-                for (const auto& e : w.entries) {
-                    const std::uint32_t j = e.j;
-                    const double factor =
-                        symmetric ? 0.5 * e.value.coef : (own + 0.5 * e.value.viscosity) * e.value.dw;
-                    de += parts.m[j] * e.sign * (parts.v[i] - ps_[j].v).dot(e.axis) * factor;
-                }
+                for (const auto& e : w.entries)
+                    de += sph_energy_term(e.value, parts.m[e.j], e.sign, (parts.v[i] - ps_[e.j].v).dot(e.axis), own,
+                                          cfg.sph.energy_form);
             } else {
                 for (const auto& e : w.entries)
-                    de -= parts.m[e.j] * e.value.coef * e.sign * (e.value.ustar - vstar.dot(e.axis));
+                    de += godunov_energy_term(e.value, parts.m[e.j], e.sign, vstar.dot(e.axis));
             }
             parts.a[i] = acc;
             parts.vhalf[i] = vstar;
@@ -263,7 +176,7 @@ public:
         }
     }
 
-    // Row k of the batch: the inputs of pair (b = left, a = right) as pair_interaction() reads them.
+    // Row k of the batch: the inputs of pair (b = left, a = right) of its scheme's pair function.
     void gather_row(PairBatch& B, std::size_t k, std::uint32_t b, std::uint32_t a, const Vec<D>& axis,
                     const Vec<D>& dx, double r) const {
         B.r[k] = r;

@@ -60,13 +60,9 @@ template <class Kernel>
     // Every operation is done for every column and the results selected (no branch, so the loop
     // vectorises); a discarded lane may hold inf or NaN (0/0 for b itself), which no result reads.
     for (std::size_t q = 0; q < n; ++q) {
-        const double s = Kernel::support(std::max(hb, h[q]));
-        const bool partner = (valid[q] != 0.0) & (r2[q] < s * s);
+        const bool partner = (valid[q] != 0.0) & within_support<Kernel>(r2[q], hb, h[q]);
         const double r = std::sqrt(r2[q]);
-        // SignalSpeedVisitor::pair(): a receding pair gives c_a + c_b (adding +0 leaves it bitwise)
-        const double approaching = 3.0 * std::max(0.0, -(vx[q] / r));
-        const double sum = (cb + c[q]) + (vx[q] >= 0.0 ? 0.0 : approaching);
-        vsig[q] = partner ? sum : none;
+        vsig[q] = partner ? pair_signal_speed(cb, c[q], vx[q], r) : none;
         // interactions_range(): only a partner with the larger h can be missing from the other's list
         const bool maybe_extra = partner & (h[q] < hb) & (r >= Kernel::support(h[q]));
         flag[q] = static_cast<std::int64_t>(partner) | (static_cast<std::int64_t>(maybe_extra) << 1);
@@ -89,7 +85,6 @@ std::size_t signal_speeds_and_extras_range(const Particles<D>& parts, const Part
         const std::size_t n = l.size();
         w.resize(n);
         const PartnerState<D>& qb = ps[b];
-        const bool b_fluid = parts.kind[b] == ParticleKind::fluid;
         // (1) the columns; a candidate that is b itself, or a prescribed particle next to a
         // prescribed b, is no partner (for_each_partner())
         for (std::size_t q = 0; q < n; ++q) {
@@ -100,7 +95,7 @@ std::size_t signal_speeds_and_extras_range(const Particles<D>& parts, const Part
             w.vx[q] = (qb.v - qj.v).dot(dx);
             w.h[q] = qj.h;
             w.c[q] = qj.c;
-            w.valid[q] = (j != b && (b_fluid || parts.kind[j] == ParticleKind::fluid)) ? 1.0 : 0.0;
+            w.valid[q] = (j != b && may_interact(parts.kind[b], parts.kind[j])) ? 1.0 : 0.0;
         }
         // (2)
         detail::pair_signal_columns<Kernel>(n, qb.h, qb.c, w);

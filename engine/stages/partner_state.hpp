@@ -16,6 +16,7 @@
 #include "core/particles.hpp"
 #include "riemann/primitive.hpp"
 #include "riemann/roe.hpp"
+#include "schemes/pair_value.hpp"
 #include "schemes/scheme_config.hpp"
 
 namespace rsph {
@@ -32,17 +33,6 @@ riemann::WaveInputs particle_wave_inputs(const Particles<D>& parts, std::size_t 
     return riemann::wave_inputs(riemann::Primitive{parts.rho[i], 0.0, parts.p[i]}, gamma);
 }
 
-// Per-particle factors of eq. (23)'s kernel term, grad W(h_a)/rho_a^2 = r k_a exp(-(r/h_a)^2) x/r
-// (Kernel::dw_dr with precomputed factors), so the pair loop does no divisions for it.
-struct KernelTerm {
-    double inv_h;
-    double k;  // gradient_scale * Kernel::grad_factor(h) / rho^2
-};
-
-template <int D, class Kernel>
-KernelTerm particle_kernel_term(const Particles<D>& parts, std::size_t i, double gradient_scale) {
-    return {1.0 / parts.h[i], gradient_scale * Kernel::grad_factor(parts.h[i]) / (parts.rho[i] * parts.rho[i])};
-}
 
 template <int D>
 struct alignas(64) PartnerState {
@@ -69,7 +59,7 @@ struct PairForceWork {
     bool current = false;
 };
 
-// The packed records: the particle arrays, particle_wave_inputs() and particle_kernel_term().
+// The packed records: the particle arrays, particle_wave_inputs() and kernel_term().
 template <int D, class Kernel>
 void pack_partner_states(const Particles<D>& parts, const SchemeConfig& cfg, std::vector<PartnerState<D>>& out) {
     out.resize(parts.size());
@@ -83,7 +73,7 @@ void pack_partner_states(const Particles<D>& parts, const SchemeConfig& cfg, std
         q.c = parts.c[i];
         q.rho = parts.rho[i];
         q.p = parts.p[i];
-        const KernelTerm kt = sph ? KernelTerm{0.0, 0.0} : particle_kernel_term<D, Kernel>(parts, i, cfg.gradient_scale);
+        const KernelTerm kt = sph ? KernelTerm{0.0, 0.0} : kernel_term<Kernel>(parts.h[i], parts.rho[i], cfg.gradient_scale);
         q.inv_h = kt.inv_h;
         q.k = kt.k;
         const riemann::WaveInputs wi = waves ? particle_wave_inputs(parts, i, cfg.gamma) : riemann::WaveInputs{0.0, 0.0, 0.0};

@@ -17,6 +17,13 @@
 
 namespace rsph {
 
+// vsig_ab of a pair (symmetric in a and b) from c_a, c_b, vx = v_ab . x_ab and r = |x_ab|. A
+// receding pair gives c_a + c_b (adding +0 leaves it bitwise); a select, so loops vectorise.
+inline double pair_signal_speed(double ca, double cb, double vx, double r) {
+    const double approaching = 3.0 * std::max(0.0, -(vx / r));
+    return (ca + cb) + (vx >= 0.0 ? 0.0 : approaching);
+}
+
 // Collects vsig_a = max(2 c_a, max_b vsig_ab) in the pass that completes the lists (one pass over
 // the pairs' geometry instead of two). Velocities and sound speeds come from `src`: the particle
 // arrays (ArrayPartners) or the packed records that copy them (stages/partner_state.hpp).
@@ -25,11 +32,7 @@ struct SignalSpeedVisitor {
     Source src;
     std::vector<double>& vsig;
     double pair(std::size_t a, std::size_t b, const Vec<D>& dx, double r) const {
-        // vsig_ab of the pair (symmetric in a and b). A receding pair adds nothing to c_a + c_b (bitwise:
-        // 3 max(0, -w) is +0), so the division in w is only done for approaching ones.
-        const double vx = (src.v(a) - src.v(b)).dot(dx);
-        if (vx >= 0.0) return src.c(a) + src.c(b);
-        return src.c(a) + src.c(b) + 3.0 * std::max(0.0, -(vx / r));
+        return pair_signal_speed(src.c(a), src.c(b), (src.v(a) - src.v(b)).dot(dx), r);
     }
     void store(std::size_t a, double v) const { vsig[a] = std::max(vsig[a], v); }
 };

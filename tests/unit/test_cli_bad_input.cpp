@@ -78,7 +78,6 @@ Result run_rsph(const fs::path& dir, const std::string& args) {
 
 const std::string test1 = R"(case: shock_tube
 description: "Test 1, tiny"
-dimension: 1
 gamma: 1.4
 left:  {rho: 1.0, p: 1.0, v: 0}
 right: {rho: 0.25, p: 0.1795, v: 0}
@@ -263,7 +262,7 @@ TEST_CASE("cli: --help lists every key with its default") {
         }
         CHECK(text.find("  rsph.sample_range (a number) = 0.6") != std::string::npos);
         CHECK(text.find("  sph.alpha (a number) = 1.0") != std::string::npos);
-        CHECK(text.find("  h_factor (a number) = 0.9  (>= 0.6, <= 3)") != std::string::npos);  // with its range
+        CHECK(text.find("  h_factor (a number) = auto  (>= 0.6, <= 3, or auto)") != std::string::npos);  // with its range
         CHECK(text.find("  limits.max_particles (a number) = 5e7  (>= 8, <= 4294967295)") != std::string::npos);
         CHECK(text.find("  left.rho (a number) = REQUIRED") != std::string::npos);
     }

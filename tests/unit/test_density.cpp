@@ -4,6 +4,8 @@
 // candidate radius), boundary particles keep their state, and p, c follow the ideal-gas EOS.
 #include <doctest/doctest.h>
 
+#include "cases/scheme_keys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -94,7 +96,7 @@ TEST_CASE("density: 1D periodic lattice converges to m/dx with h = h_factor dx")
         for (double start : {1.0, 0.5, 2.0}) {  // correct, 2x too small, 2x too large
             CAPTURE(hf);
             CAPTURE(start);
-            DensityParams prm;
+            DensityParams prm = density_from_params(shared_params());
             prm.h_factor = hf;
             Box<1> box;
             auto p = lattice<1>(400, dx, start * hf * dx, box);
@@ -122,7 +124,7 @@ TEST_CASE("density: the 1D lattice error is the truncation's, and shrinks with h
     double err[2];
     int k = 0;
     for (double hf : {0.9, 1.2}) {
-        DensityParams prm;
+        DensityParams prm = density_from_params(shared_params());
         prm.h_factor = hf;
         Box<1> box;
         auto p = lattice<1>(100, dx, hf * dx, box);
@@ -140,7 +142,7 @@ TEST_CASE("density: the requested tolerance of the h-rho relation is met") {
     const double dx = 1.0 / 200.0;
     for (double tol : {1e-4, 1e-7, 1e-12}) {
         CAPTURE(tol);
-        DensityParams prm;
+        DensityParams prm = density_from_params(shared_params());
         prm.h_factor = 1.2;
         prm.tolerance = tol;
         Box<1> box;
@@ -154,7 +156,7 @@ TEST_CASE("density: the requested tolerance of the h-rho relation is met") {
 TEST_CASE("density: too few iterations are reported as not converged") {
     const IdealGas eos{1.4};
     const double dx = 1.0 / 200.0;
-    DensityParams prm;
+    DensityParams prm = density_from_params(shared_params());
     prm.max_iterations = 2;
     Box<1> box;
     auto p = lattice<1>(200, dx, 0.5 * prm.h_factor * dx, box);
@@ -169,7 +171,7 @@ TEST_CASE("density: 3D periodic lattice converges to m/dx^3") {
     SUBCASE("h_factor 1.2, correct and 2x too small start") {
         for (double start : {1.0, 0.5}) {
             CAPTURE(start);
-            DensityParams prm;
+            DensityParams prm = density_from_params(shared_params());
             prm.h_factor = 1.2;
             Box<3> box;
             auto p = lattice<3>(12, dx, start * prm.h_factor * dx, box);  // support 3.6 dx < L/2
@@ -185,7 +187,7 @@ TEST_CASE("density: 3D periodic lattice converges to m/dx^3") {
         }
     }
     SUBCASE("h_factor 0.9, 2x too large start") {
-        DensityParams prm;
+        DensityParams prm = density_from_params(shared_params());
         prm.h_factor = 0.9;
         Box<3> box;
         // the starting candidate radius 1.2 * 3 * 1.8 dx = 6.48 dx stays below L/2 = 7 dx
@@ -219,7 +221,7 @@ TEST_CASE("density: boundary particles keep their prescribed state") {
                                        boundary ? ParticleKind::boundary : ParticleKind::fluid);
         if (boundary) p.c[k] = 11.0;
     }
-    DensityParams prm;
+    DensityParams prm = density_from_params(shared_params());
     const auto diag = run_density(p, box, prm, eos);
     CHECK(diag.not_converged == 0);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -259,7 +261,7 @@ TEST_CASE("density: h extrapolated with dh/dt needs one sum per particle on a ho
                                            ParticleKind::fluid);
             p.vhalf[a] = v;
         }
-        DensityParams prm;
+        DensityParams prm = density_from_params(shared_params());
         run_density(p, box, prm, eos);
         const double h0 = p.h[40];
         for (int step = 1; step <= 5; ++step) {

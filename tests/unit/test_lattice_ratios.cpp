@@ -4,6 +4,8 @@
 // at the case's densities, and the second makes the gradient of a linear field exact.
 #include <doctest/doctest.h>
 
+#include "cases/scheme_keys.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -40,7 +42,7 @@ void sum_density(Particles<D>& p, const Box<D>& box, const DensityParams& prm) {
 // spacing and mass) after the engine's neighbour and density stages.
 template <int D>
 double summed_ratio(int cells, double h_factor) {
-    StepContext<D> ctx;
+    auto ctx = make_context<D>(shared_params({"kernel_gradient=plain", "cfl=0.3"}));
     ctx.density.h_factor = h_factor;
     LatticeBox b;
     b.n = cells;
@@ -100,7 +102,7 @@ TEST_CASE("lattice density: a matched shock tube starts at the case's densities,
         s.spacing_factor = matched ? lattice_ratios<GaussianKernel<1>>(s.h_factor).ratio : 1.0;
         Box<1> box;
         Particles<1> p = make_shock_tube(s, GaussianKernel<1>::support_factor, box);
-        DensityParams prm;
+        DensityParams prm = density_from_params(shared_params());
         prm.h_factor = s.h_factor;
         sum_density(p, box, prm);
         double worst_left = 0.0, worst_right = 0.0;
@@ -126,7 +128,7 @@ TEST_CASE("lattice density: the gradient ratio is the SPH gradient of a linear f
     // middle (the wrap breaks linearity only within the support of the ends).
     auto slope = [](auto dim, double hf, double scale) {
         constexpr int D = decltype(dim)::value;
-        StepContext<D> ctx;
+        auto ctx = make_context<D>(shared_params({"kernel_gradient=plain", "cfl=0.3"}));
         ctx.density.h_factor = hf;
         LatticeBox b;
         b.n = D == 1 ? 64 : 14;

@@ -1,7 +1,9 @@
 // The batched pair evaluation of the pair-force stage (stages/pair_batch.hpp) gives every pair
-// bitwise the numbers of the scalar pair function pair_interaction(), for every scheme and
+// bitwise the numbers of a scalar reference (pair_reference.hpp), for every scheme and
 // Riemann solver, on pairs with jumps of many decades in density and pressure, in 1, 2 and 3D.
 #include <doctest/doctest.h>
+
+#include "cases/scheme_keys.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include "neighbours/candidates.hpp"
 #include "stages/pair_batch.hpp"
 #include "stages/pair_forces.hpp"
+#include "pair_reference.hpp"
 
 using namespace rsph;
 
@@ -29,7 +32,8 @@ std::vector<Variant> variants() {
     std::vector<Variant> out;
     auto add = [&](std::string name, SchemeKind kind, riemann::SolverKind solver, int order = 1,
                    SphEnergyForm form = SphEnergyForm::symmetric) {
-        SchemeConfig c;
+        SchemeConfig c = scheme_from_params(shared_params());
+        c.gradient_scale = 1.0;
         c.kind = kind;
         c.solver = solver;
         c.gsph.order = order;
@@ -91,18 +95,18 @@ void check_dimension() {
             // the scalar function from the unpacked per-particle inputs
             std::vector<riemann::WaveInputs> wave_inputs;
             std::vector<KernelTerm> kernel_terms;
-            compute_wave_inputs(parts, var.cfg.gamma, wave_inputs);
-            compute_kernel_terms<D, GaussianKernel<D>>(parts, kernel_terms, 1.0);
+            test::compute_wave_inputs(parts, var.cfg.gamma, wave_inputs);
+            test::compute_kernel_terms<D, GaussianKernel<D>>(parts, kernel_terms, 1.0);
             const riemann::WaveInputs* waves = pair_states_are_particle_states(var.cfg) ? wave_inputs.data() : nullptr;
             const KernelTerm* terms = var.cfg.kind == SchemeKind::sph ? nullptr : kernel_terms.data();
             PairBatch batch;
-            std::vector<PairInteraction<D>> expected;
+            std::vector<test::PairInteraction<D>> expected;
             batch.reserve(n * n);
             for (std::uint32_t b = 0; b < n; ++b)
                 for (std::uint32_t a = b + 1; a < n; ++a) {
                     const Vec<D> dx = parts.x[a] - parts.x[b];
                     const double r = dx.norm();
-                    expected.push_back(pair_interaction<D, GaussianKernel<D>>(parts, var.cfg, dt, eps, b, a, dx, r,
+                    expected.push_back(test::pair_interaction<D, GaussianKernel<D>>(parts, var.cfg, dt, eps, b, a, dx, r,
                                                                                waves, terms, &grad));
                     forces.gather_row(batch, batch.rows++, b, a, dx / r, dx, r);
                 }
@@ -122,6 +126,6 @@ void check_dimension() {
 
 }  // namespace
 
-TEST_CASE("pair batch: bitwise the scalar pair function, every scheme and solver, 1D") { check_dimension<1>(); }
-TEST_CASE("pair batch: bitwise the scalar pair function, every scheme and solver, 2D") { check_dimension<2>(); }
-TEST_CASE("pair batch: bitwise the scalar pair function, every scheme and solver, 3D") { check_dimension<3>(); }
+TEST_CASE("pair batch: bitwise the scalar reference, every scheme and solver, 1D") { check_dimension<1>(); }
+TEST_CASE("pair batch: bitwise the scalar reference, every scheme and solver, 2D") { check_dimension<2>(); }
+TEST_CASE("pair batch: bitwise the scalar reference, every scheme and solver, 3D") { check_dimension<3>(); }

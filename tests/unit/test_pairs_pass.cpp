@@ -5,6 +5,8 @@
 // particles (no pair of two of them).
 #include <doctest/doctest.h>
 
+#include "cases/scheme_keys.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -62,7 +64,8 @@ void check_pairs_pass(bool periodic, std::uint64_t seed) {
     reset_signal_speeds(parts, vsig_arrays);
     const NeighbourStats want =
         find_interactions<D, GaussianKernel<D>>(parts, box, cand, SignalSpeedVisitor<D>{ArrayPartners<D>{parts}, vsig_arrays});
-    SchemeConfig cfg;
+    SchemeConfig cfg = scheme_from_params(shared_params());
+    cfg.gradient_scale = 1.0;
     std::vector<PartnerState<D>> records;
     pack_partner_states<D, GaussianKernel<D>>(parts, cfg, records);
     const NeighbourStats got =

@@ -42,7 +42,6 @@ const io::Schema& schema_for(const std::string& name, const std::string& src) {
 const std::string test1 = R"(# Table 1, Test 1
 case: shock_tube
 description: "Test 1"
-dimension: 1
 gamma: 1.4
 left:  {rho: 1.0, p: 1.0, v: 0}
 right: {rho: 0.25, p: 0.1795, v: 0}
@@ -116,7 +115,10 @@ TEST_CASE("params: a valid Test-1 file resolves every key, with defaults") {
     CHECK(p.string("riemann") == "hllc");
     CHECK(p.string("integrator") == "auto");
     CHECK(p.real("cfl") == 0.25);
-    CHECK(p.real("h_factor") == 0.9);
+    CHECK(p.string("h_factor") == "auto");
+    CHECK(p.string("kernel") == "gaussian");
+    CHECK(h_factor_of(p) == 0.9);  // the Gaussian's own
+    CHECK_THROWS_AS(p.real("h_factor"), std::logic_error);
     CHECK(p.real("h_tolerance") == 1e-10);
     CHECK(p.integer("h_max_iterations") == 60);
     CHECK(p.real("rsph.sample_range") == 0.6);
@@ -242,7 +244,7 @@ TEST_CASE("params: to_json gives typed values") {
     CHECK(j.at("h_max_iterations").is_number_integer());
     CHECK(j.at("h_max_iterations").get<long>() == 60);
     CHECK(j.at("rsph.seed").get<long>() == 7);
-    CHECK(j.at("dimension").is_number_integer());
+    CHECK(j.at("gsph.order").is_number_integer());
     CHECK(j.at("scheme").is_string());
     CHECK(j.at("scheme").get<std::string>() == "rsph");
     CHECK(j.at("description").get<std::string>() == "Test 1");
@@ -250,7 +252,7 @@ TEST_CASE("params: to_json gives typed values") {
         CAPTURE(k.path);
         const auto& v = j.at(k.path);
         switch (k.type) {
-            case io::KeyType::real: CHECK(v.is_number_float()); break;
+            case io::KeyType::real: CHECK((v.is_number_float() || (k.word && v == *k.word))); break;
             case io::KeyType::integer: CHECK(v.is_number_integer()); break;
             case io::KeyType::string: CHECK(v.is_string()); break;
             case io::KeyType::boolean: CHECK(v.is_boolean()); break;
@@ -322,11 +324,11 @@ TEST_CASE("params: the numerical keys have a range, and --help and the key table
         CHECK(k->max);
     }
     const std::string help = io::describe_schema(shock_tube_schema());
-    CHECK(help.find("  h_factor (a number) = 0.9  (>= 0.6, <= 3)\n") != std::string::npos);
+    CHECK(help.find("  h_factor (a number) = auto  (>= 0.6, <= 3, or auto)\n") != std::string::npos);
     CHECK(help.find("  h_max_iterations (an integer) = 60  (>= 1, <= 1000)\n") != std::string::npos);
     CHECK(help.find("  limits.max_particles (a number) = 5e7  (>= 8, <= 4294967295)\n") != std::string::npos);
     const std::string table = io::describe_schemas_markdown({&shock_tube_schema()});
-    CHECK(table.find("| `h_factor` | all | 0.9 | >= 0.6, <= 3 |") != std::string::npos);
+    CHECK(table.find("| `h_factor` | all | auto | >= 0.6, <= 3, or auto |") != std::string::npos);
 }
 
 TEST_CASE("params: the parser refuses an alias bomb at once, and files over 1 MiB") {

@@ -1,4 +1,5 @@
 #pragma once
+#include "cases/scheme_keys.hpp"
 // The 2D channel of the outlet tests (test_outlet.cpp) and of tests/diagnostics/outlet_noise.cpp:
 // 48 x 16 fluid cells at unit spacing, rho = p = 1, periodic in y, with an outlet buffer (or
 // frozen ghosts) at both ends.
@@ -33,9 +34,9 @@ struct ChannelRun {
 inline ChannelRun run_channel(rsph::SchemeKind kind, double U, double t_end, bool buffer, double pulse = 0.0,
                               double noise = 0.0, double p_fluid = 1.0) {
     using Context = rsph::StepContext<2>;
-    Context ctx;
+    auto ctx = rsph::make_context<2>(rsph::shared_params({"kernel_gradient=plain", "cfl=0.3"}));
     ctx.scheme.kind = kind;
-    ctx.eos.gamma = gamma_air;
+    ctx.scheme.gamma = gamma_air;
     const int g = static_cast<int>(std::ceil(3.0 * ctx.density.h_factor)) + 1;
     ctx.box.lo = rsph::Vec<2>(-g - 1.0, 0.0);  // room for the buffers beyond the channel's ends
     ctx.box.hi = rsph::Vec<2>(nx + g + 1.0, ny);

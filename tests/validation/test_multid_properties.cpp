@@ -4,6 +4,8 @@
 // (3D: test_scheme_properties.cpp); a uniform boost only translates the solution.
 #include <doctest/doctest.h>
 
+#include "cases/scheme_keys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -42,7 +44,7 @@ rsph::Particles<D> run_box(const Variant& v, int n, int steps, int threads, rsph
                            rsph::ConservedTotals& end, const rsph::Vec<D>& boost = rsph::Vec<D>::Zero(),
                            double* time = nullptr) {
     tbb::global_control g(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-    rsph::StepContext<D> ctx;
+    auto ctx = rsph::make_context<D>(rsph::shared_params({"kernel_gradient=plain", "cfl=0.3"}));
     ctx.box.hi = rsph::Vec<D>::Constant(n);
     for (int k = 0; k < D; ++k) ctx.box.periodic[k] = true;
     ctx.scheme.kind = v.kind;

@@ -3,6 +3,8 @@
 // on Test 1 (a sharper shock than GSPH order 1 and SPH alpha = 1, no pressure wiggle at the contact).
 #include <doctest/doctest.h>
 
+#include "cases/scheme_keys.hpp"
+
 #include <algorithm>
 #include <map>
 #include <cmath>
@@ -30,13 +32,12 @@ struct LatticeRun {
     int steps;
     bool reuse = true;
     std::size_t pair_block = rsph::pair_block_size;
-    bool block_graph = false;
 };
 
 // An 11^3 jittered periodic lattice with a density jump and random velocities (GSPH order 2).
 rsph::Particles<3> run_lattice(const LatticeRun& c, std::size_t* rebuilds = nullptr) {
     tbb::global_control g(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(c.threads));
-    rsph::StepContext<3> ctx;
+    auto ctx = rsph::make_context<3>(rsph::shared_params({"kernel_gradient=plain", "cfl=0.3"}));
     const int n = 11;
     ctx.box.hi = rsph::Vec<3>::Constant(n);
     ctx.box.periodic = {true, true, true};
@@ -44,7 +45,6 @@ rsph::Particles<3> run_lattice(const LatticeRun& c, std::size_t* rebuilds = null
     ctx.scheme.gsph.order = 2;
     ctx.reuse_neighbours = c.reuse;
     ctx.pair_block = c.pair_block;
-    ctx.block_graph = c.block_graph;
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> j(-0.15, 0.15);
     std::uint64_t id = 0;
@@ -204,17 +204,16 @@ TEST_CASE("bitwise identical results with 1 and 2 threads") {
     }
 }
 
-TEST_CASE("results do not depend on neighbour-list reuse, the pair blocks or the task graph") {
+TEST_CASE("results do not depend on neighbour-list reuse or the pair blocks") {
     // Lists kept over steps (with the skin) or queried afresh each step, pairs evaluated once in
-    // blocks of 2048, 97 or 1 particles (1: every pair from both sides), the per-stage graph or
-    // the dataflow over blocks: bitwise the same run.
+    // blocks of 2048, 97, 64 or 1 particles (1: every pair from both sides): bitwise the same run.
     for (auto kind : {rsph::SchemeKind::sph, rsph::SchemeKind::gsph, rsph::SchemeKind::rsph}) {
         CAPTURE(static_cast<int>(kind));
         std::size_t rebuilds = 0;
         const auto kept = run_lattice({kind, 2, 20, true, 2048}, &rebuilds);
         const auto fresh = run_lattice({kind, 2, 20, false, 97});
         const auto single = run_lattice({kind, 1, 20, true, 1});
-        const auto blocks = run_lattice({kind, 2, 20, true, 64, true});  // the dataflow over 21 blocks
+        const auto blocks = run_lattice({kind, 2, 20, true, 64});
         CHECK(rebuilds >= 2);   // the first step and the spatial sort at step 16
         CHECK(rebuilds <= 10);  // ... and otherwise kept (velocities of 0.15 c spend the 5 % skin in ~3 steps)
         CHECK(kept.x == fresh.x);

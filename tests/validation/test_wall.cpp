@@ -1,7 +1,9 @@
 // A solid wall at rest (boundary/wall_states.hpp), in 2D: gas moving onto the wall stops at it
 // behind a reflected shock with the exact pressure of the symmetric Riemann problem; none passes
-// it, the wall does (almost) no work on the gas, and the block graph gives bitwise the same run.
+// it, and the wall does (almost) no work on the gas.
 #include <doctest/doctest.h>
+
+#include "cases/scheme_keys.hpp"
 
 #include <cmath>
 #include <string>
@@ -22,15 +24,14 @@ struct WallRun {
 };
 
 // Periodic in x; wall ghosts below y = 0 and above y = ny; all fluid moving down at w_in.
-WallRun run_wall(rsph::SchemeKind kind, double t_end, bool block_graph, bool walls = true) {
-    rsph::StepContext<2> ctx;
+WallRun run_wall(rsph::SchemeKind kind, double t_end, bool walls = true) {
+    auto ctx = rsph::make_context<2>(rsph::shared_params({"kernel_gradient=plain", "cfl=0.3"}));
     ctx.scheme.kind = kind;
-    ctx.eos.gamma = gamma_air;
+    ctx.scheme.gamma = gamma_air;
     if (walls)
         ctx.ghost_states = [&ctx](rsph::Particles<2>& p, const rsph::NeighbourCandidates& cand) {
-            rsph::mirror_wall_states<2, rsph::StepContext<2>::kernel>(p, ctx.box, cand, ctx.eos, ctx.body_acceleration);
+            rsph::mirror_wall_states<2, rsph::StepContext<2>::kernel>(p, ctx.box, cand, ctx.eos(), ctx.body_acceleration);
         };
-    ctx.block_graph = block_graph;
     ctx.pair_block = 128;
     const int g = static_cast<int>(std::ceil(3.0 * ctx.density.h_factor)) + 1;
     ctx.box.lo = rsph::Vec<2>(0.0, -g);
@@ -100,7 +101,7 @@ TEST_CASE("wall: gas moving onto a wall stops behind the exact reflected shock, 
     for (const auto& [name, kind] : {Case{"rsph", rsph::SchemeKind::rsph}, Case{"gsph", rsph::SchemeKind::gsph},
                                      Case{"sph", rsph::SchemeKind::sph}}) {
         CAPTURE(name);
-        const WallRun r = run_wall(kind, t_end, false);
+        const WallRun r = run_wall(kind, t_end);
         double pm, vm;
         band_means(r.parts, 3.0, 15.0, pm, vm);
         double ymin = 1e300;
@@ -125,7 +126,7 @@ TEST_CASE("wall: ghosts frozen at the initial state (the ambient at rest) take e
     // behind the shock comes out near the exact one here (1.402), as the fluid is squeezed
     // against the fixed ghosts; later the gas bounces off (v_y +0.05 at t = 40).
     const double p_star = reflected_shock_pressure();
-    const WallRun r = run_wall(rsph::SchemeKind::rsph, reflected_shock_time(), false, false);
+    const WallRun r = run_wall(rsph::SchemeKind::rsph, reflected_shock_time(), false);
     double pm, vm;
     band_means(r.parts, 3.0, 15.0, pm, vm);
     MESSAGE("frozen ghosts: p " << pm << " (exact " << p_star << "), v_y " << vm << ", energy change "
@@ -133,13 +134,3 @@ TEST_CASE("wall: ghosts frozen at the initial state (the ambient at rest) take e
     CHECK(std::abs(r.kinetic + r.internal - r.kinetic0 - r.internal0) > 0.1 * r.kinetic0);  // measured -23 %
 }
 
-TEST_CASE("wall: the block graph gives bitwise the per-stage graph's run") {
-    const WallRun a = run_wall(rsph::SchemeKind::rsph, 6.0, false);
-    const WallRun b = run_wall(rsph::SchemeKind::rsph, 6.0, true);
-    REQUIRE(a.parts.size() == b.parts.size());
-    bool same = true;
-    for (std::size_t i = 0; i < a.parts.size(); ++i)
-        same = same && a.parts.x[i] == b.parts.x[i] && a.parts.v[i] == b.parts.v[i] && a.parts.e[i] == b.parts.e[i] &&
-               a.parts.p[i] == b.parts.p[i];
-    CHECK(same);
-}

@@ -1,0 +1,77 @@
+#pragma once
+// The bodies of the step's stages (graph/step_context.hpp), included only where they are compiled:
+// once per dimension and kernel (graph/step_instance.cpp.in, engine/CMakeLists.txt), so that a
+// case, a test or a benchmark that runs a step does not compile them again.
+#include "graph/step_context.hpp"
+
+namespace rsph {
+
+template <int D, class Kernel>
+void StepContext<D, Kernel>::stage_neighbours() {
+    timed(Stage::neighbours, [&] {
+        if (sort_interval && step % sort_interval == 0) {
+            double hsum = 0.0;
+            for (double hi : parts.h) hsum += hi;
+            // Cells of a quarter support: a run of consecutive particles is a compact clump.
+            spatial_sort(parts, 0.25 * Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, parts.size()))));
+        }
+        bool rebuild = !reuse_neighbours || rebuild_next || !candidates.valid_for(parts.generation);
+        MotionSinceBuild motion;
+        if (!rebuild) {
+            candidates.extend(parts.size());
+            motion = motion_since_build(candidates);
+            rebuild = static_cast<double>(motion.fast) > rebuild_fraction * static_cast<double>(parts.size()) ||
+                      motion.max_moved > max_widening * candidates.min_skin;
+        }
+        if (rebuild) {
+            tree.build(parts.x, box);
+            query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
+            ++timers.neighbour_rebuilds;
+            rebuild_next = false;
+        } else {
+            tree.extend(parts.x);
+            refresh_fast<D, Kernel>(tree, parts, density.search_margin, motion, candidates);
+        }
+    });
+}
+
+template <int D, class Kernel>
+void StepContext<D, Kernel>::stage_density() {
+    timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos(), dt)); });
+    stage_ghost_states();
+    prepared = true;
+}
+
+template <int D, class Kernel>
+void StepContext<D, Kernel>::stage_pairs() {
+    timed(Stage::pairs, [&] {
+        pack_partner_states<D, Kernel>(parts, scheme, pair_work.partners);
+        pair_work.current = true;
+        neighbour_stats = signal_speeds_and_extras<D, Kernel>(parts, pair_work.partners.data(), box, candidates, vsig);
+    });
+}
+
+template <int D, class Kernel>
+void StepContext<D, Kernel>::stage_timestep() {
+    timed(Stage::timestep, [&] { dt = std::min(cfl_time_step(parts, vsig, cfl), dt_limit); });
+}
+
+template <int D, class Kernel>
+void StepContext<D, Kernel>::stage_gradients() {
+    if (!uses_gradients()) return;
+    timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, candidates, gradients, scheme.gradient_scale); });
+}
+
+template <int D, class Kernel>
+void StepContext<D, Kernel>::stage_pair_forces() {
+    timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work,
+                                                              uses_gradients() ? &gradients : nullptr, pair_block); });
+}
+
+template <int D, class Kernel>
+void StepContext<D, Kernel>::stage_integrate() {
+    timed(Stage::integrate, [&] { integrate(parts, box, dt, candidates.path_lengths()); });
+    finish_step();
+}
+
+}  // namespace rsph
