@@ -34,6 +34,9 @@ Blocks, each rendered from its record under cases/results/, and the command that
       RSPH_COMPARISON_RECORD=cases/results/free_jet bash cases/free_jet_comparison.sh cases/free_jet.yaml DIR
   free_jet_small_fronts  jet fronts of the small preset                   free_jet_small/<run>/jet_front.csv
       RSPH_COMPARISON_FRONTS=cases/results/free_jet_small bash cases/free_jet_comparison.sh cases/free_jet_small.yaml DIR
+  free_jet_small_kernels, free_jet_small_kernels_ambient
+                         the small preset with the Gaussian and Wendland C2  free_jet_small_kernels/<run>/
+      bash cases/free_jet_kernels.sh DIR   (numpy, h5py; about 6 minutes on 2 cores)
   multid_claim           the multi-D suite's headline numbers per scheme  multid/<case>.jsonl
   multid_kh, multid_gresho, multid_gresho_energy, multid_sound, multid_shear, multid_noh, multid_sedov
                          each case's metric over its resolution ladder    multid/<case>.jsonl
@@ -183,6 +186,36 @@ def render_free_jet_small_fronts(_):
     return jet_front_table("free_jet_small")
 
 
+KERNEL_RUNS = [f"{k}_{r}" for r in ("sph_a1", "gsph", "rsph") for k in ("gaussian", "wendland_c2")]
+
+
+def kernel_label(run):
+    kernel, scheme = run.split("_", 1) if run.startswith("gaussian") else ("wendland_c2", run[len("wendland_c2_"):])
+    return f"{JET_LABELS[scheme]}, {'Gaussian' if kernel == 'gaussian' else 'Wendland C2'}"
+
+
+def render_free_jet_small_kernels(_):
+    import jet_fronts
+    out = os.path.join(RESULTS, "free_jet_small_kernels")
+    return jet_fronts.markdown(jet_fronts.read(out, KERNEL_RUNS), KERNEL_RUNS, {r: kernel_label(r) for r in KERNEL_RUNS},
+                               "estimate", ".1f")
+
+
+def render_free_jet_small_kernels_ambient(_):
+    import free_jet_ambient
+    rows = []
+    for run in KERNEL_RUNS:
+        folder = os.path.join(RESULTS, "free_jet_small_kernels", run)
+        last = free_jet_ambient.read_csv(os.path.join(folder, "ambient.csv"))[-1]
+        summary = read_json(os.path.join(folder, "summary.json"))
+        c = free_jet_ambient.cells(last)
+        rows.append((kernel_label(run), f"{last['time']:g}", f"{c['far_p']} ({c['far_p_sd']})", c["speed"], c["side_un"],
+                     str(summary["steps"]), f"{summary['wall_seconds']:.0f}",
+                     f"{summary['particle_updates_per_second'] / summary['threads']:.3g}"))
+    return table(["run", "t [s]", "far p [kPa] (sd)", "median speed [m/s]", "side-face u_n median (5 %, 95 %)",
+                  "steps", "wall [s]", "updates/s per core"], rows)
+
+
 def render_free_jet_ambient(_):
     import free_jet_ambient
     runs = [free_jet_ambient.read_csv(os.path.join(RESULTS, "free_jet", r, "ambient.csv")) for r in ("rsph", "gsph")]
@@ -232,6 +265,8 @@ RENDERERS = {
     "free_jet_fronts": render_free_jet_fronts,
     "free_jet_ambient": render_free_jet_ambient,
     "free_jet_small_fronts": render_free_jet_small_fronts,
+    "free_jet_small_kernels": render_free_jet_small_kernels,
+    "free_jet_small_kernels_ambient": render_free_jet_small_kernels_ambient,
     "multid_claim": render_multid_claim,
     "multid_kh": lambda _: multid_ladder("kelvin_helmholtz", "M(1.5)", ".4f"),
     "multid_gresho": lambda _: multid_ladder("gresho", "l1_vphi", ".4f"),

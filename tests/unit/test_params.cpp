@@ -301,14 +301,16 @@ TEST_CASE("params: ranges refuse what would hang or wrap, integers before they a
                          Bad{"h_tolerance=0.5", "h_tolerance", "must be <= 0.1"}, Bad{"sph.alpha=100", "sph.alpha", "must be <= 10"},
                          Bad{"sph.eta=2", "sph.eta", "must be <= 1"}, Bad{"output.interval=-1", "output.interval", "must be >= 0"},
                          Bad{"limits.max_particles=5e9", "limits.max_particles", "must be <= 4294967295"},
-                         Bad{"x_max=inf", "x_max", "expected a number"}}) {
+                         Bad{"x_max=inf", "x_max", "expected a number"},
+                         Bad{"h_factor=Auto", "h_factor", "expected a number"},
+                         Bad{"kernel=quintic", "kernel", "unknown value 'quintic'"}}) {
         CAPTURE(c.set);
         const std::string msg = error_of(test1, {c.set});
         check_names(msg, c.key);
         CHECK(msg.find(c.says) != std::string::npos);
     }
     // the ends of the ranges are allowed
-    for (const char* set : {"h_factor=0.6", "h_factor=3", "h_max_iterations=1000", "cfl=1", "rsph.sample_range=0"}) {
+    for (const char* set : {"h_factor=0.6", "h_factor=3", "h_factor=auto", "h_max_iterations=1000", "cfl=1", "rsph.sample_range=0"}) {
         CAPTURE(set);
         CHECK_NOTHROW(parse(test1, {set}));
     }
@@ -374,4 +376,20 @@ TEST_CASE("params: a message that quotes control characters of the input stays o
     } catch (const ParamError& e) {
         CHECK(std::string(e.what()).find('\n') == std::string::npos);
     }
+}
+
+TEST_CASE("params: h_factor auto is the kernel's own; a number overrides it") {
+    const auto p = [](std::vector<std::string> sets) { return parse(test1, sets); };
+    for (const rsph::KernelKind kind : rsph::all_kernels) {
+        const std::string name(rsph::kernel_name(kind));
+        CAPTURE(name);
+        CHECK(h_factor_of(p({"kernel=" + name})) == rsph::default_h_factor(kind));
+        CHECK(h_factor_of(p({"kernel=" + name, "h_factor=1.7"})) == 1.7);
+        CHECK(support_factor_of(p({"kernel=" + name})) == rsph::support_factor(kind));
+    }
+    CHECK(rsph::default_h_factor(rsph::KernelKind::gaussian) == 0.9);  // the paper's
+    CHECK(rsph::parse_kernel_kind("wendland_c2") == rsph::KernelKind::wendland_c2);
+    CHECK(!rsph::parse_kernel_kind("Wendland_C2"));
+    // a resolved file records the word, so that a restart compares it as given
+    CHECK(p({}).to_json(shock_tube_schema()).at("h_factor") == "auto");
 }
