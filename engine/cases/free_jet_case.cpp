@@ -5,7 +5,6 @@
 #include <numbers>
 
 #include "cases/scheme_keys.hpp"
-#include "kernels/gaussian.hpp"
 
 namespace rsph {
 

@@ -5,7 +5,6 @@
 
 #include "cases/scheme_keys.hpp"
 #include "core/eos.hpp"
-#include "kernels/gaussian.hpp"
 
 namespace rsph {
 
