@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -392,4 +393,26 @@ TEST_CASE("params: h_factor auto is the kernel's own; a number overrides it") {
     CHECK(!rsph::parse_kernel_kind("Wendland_C2"));
     // a resolved file records the word, so that a restart compares it as given
     CHECK(p({}).to_json(shock_tube_schema()).at("h_factor") == "auto");
+}
+
+TEST_CASE("params: a step context takes every physics default from the schema, and has none of its own") {
+    const rsph::StepContext<1> bare;  // NaN until the keys set it (core/unset.hpp)
+    CHECK(std::isnan(bare.cfl));
+    CHECK(std::isnan(bare.scheme.gamma));
+    CHECK(std::isnan(bare.scheme.gradient_scale));
+    CHECK(std::isnan(bare.scheme.rsph.sample_range));
+    CHECK(std::isnan(bare.density.h_factor));
+    const auto ctx = rsph::make_context<1>(rsph::shared_params());
+    const io::Schema& schema = shock_tube_schema();
+    const auto schema_real = [&](const char* key) { return std::stod(*schema.find(key)->default_value); };
+    CHECK(ctx.cfl == schema_real("cfl"));
+    CHECK(ctx.scheme.gamma == schema_real("gamma"));
+    CHECK(ctx.eos().gamma == ctx.scheme.gamma);  // one gamma
+    CHECK(ctx.scheme.sph.alpha == schema_real("sph.alpha"));
+    CHECK(ctx.scheme.rsph.sample_range == schema_real("rsph.sample_range"));
+    CHECK(ctx.density.tolerance == schema_real("h_tolerance"));
+    CHECK(ctx.density.h_factor == rsph::GaussianKernel<1>::default_h_factor);  // h_factor: auto
+    CHECK(ctx.scheme.gradient_scale == 1.0 / rsph::lattice_ratios<rsph::GaussianKernel<1>>(0.9).gradient);  // calibrated
+    CHECK(rsph::make_context<1>(rsph::shared_params({"kernel_gradient=plain"})).scheme.gradient_scale == 1.0);
+    CHECK(rsph::make_context<1>(rsph::shared_params({"gamma=1.6667"})).eos().gamma == 1.6667);
 }
