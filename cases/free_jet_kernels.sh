@@ -7,6 +7,7 @@
 # usage: bash cases/free_jet_kernels.sh [OUT]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+[ -n "${RSPH_BINARY:-}" ] || "$root/tests/setup.sh"  # the packages and build/rsph
 out="${1:-$root/out/free_jet_kernels}"
 rsph="${RSPH_BINARY:-$root/build/rsph}"
 record="$root/cases/results/free_jet_small_kernels"
