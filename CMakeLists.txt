@@ -36,6 +36,8 @@ find_package(TBB REQUIRED COMPONENTS tbb)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# Distributed runs (mpirun -n N rsph run ...); a run started without mpirun never calls MPI.
+find_package(MPI REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

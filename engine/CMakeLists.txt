@@ -12,6 +12,7 @@ add_library(rsph_engine STATIC
   io/folder_lock.cpp
   io/build_id.cpp
   io/limits.cpp
+  distributed/comm.cpp
   cases/scheme_keys.cpp
   cases/shock_tube.cpp
   cases/shock_tube_case.cpp
@@ -39,7 +40,7 @@ endforeach()
 target_include_directories(rsph_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(rsph_engine SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rsph_engine
-  PUBLIC TBB::tbb Eigen3::Eigen nanoflann::nanoflann nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
+  PUBLIC TBB::tbb Eigen3::Eigen nanoflann::nanoflann nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} MPI::MPI_C
   PRIVATE yaml-cpp rsph_warnings)
 target_compile_definitions(rsph_engine PUBLIC EIGEN_NO_DEBUG)
 # No fused multiply-add contraction: the pair symmetry tests are bitwise, and results must not

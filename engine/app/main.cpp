@@ -6,6 +6,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <cstdlib>
+#include <unistd.h>
 #include <iostream>
 #include <new>
 #include <sstream>
@@ -19,6 +21,8 @@
 #include "app/bench_command.hpp"
 #include "cases/registry.hpp"
 #include "core/activity.hpp"
+#include "distributed/comm.hpp"
+#include "driver/case_driver.hpp"
 #include "driver/restart.hpp"
 #include "io/build_id.hpp"
 #include "io/limits.hpp"
@@ -73,7 +77,14 @@ double positive_option(const std::string& option, const std::string& text) {
 // --threads: 0 is every core the process may use; more than that is cut to it, with a note
 // (oversubscribing only slows the run, and 100000 threads' stacks would exhaust the memory).
 int threads_for(double requested) {
-    const int hardware = tbb::info::default_concurrency();
+    int hardware = tbb::info::default_concurrency();
+    // Ranks that share this node and were not bound to cores (mpirun --bind-to none) share its
+    // cores; a rank bound to k cores sees k.
+    if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE"); local && rsph::Comm::world().distributed()) {
+        const int ranks_here = std::max(1, std::atoi(local));
+        const long online = sysconf(_SC_NPROCESSORS_ONLN);
+        if (online > 0 && hardware >= online) hardware = std::max(1, hardware / ranks_here);
+    }
     if (requested == 0.0) return hardware;
     if (requested > hardware) {
         std::cerr << "rsph: note: --threads " << rsph::io::count_text(requested) << ": this machine runs " << hardware
@@ -242,7 +253,22 @@ int converge_command(const fs::path& case_file, const std::vector<std::string>& 
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// A non-root rank's own stderr (its ordinary output is closed, see main).
+int rank_stderr = -1;
+
+// An error on this rank alone: the other ranks may wait for it in an exchange, so stop them all.
+int one_rank_failed(int rc) {
+    const rsph::Comm& comm = rsph::Comm::world();
+    if (!comm.distributed()) return rc;
+    if (rank_stderr >= 0) {
+        const std::string note = "rsph: rank " + std::to_string(comm.rank()) + " failed (exit " + std::to_string(rc) + ")\n";
+        [[maybe_unused]] const auto w = write(rank_stderr, note.data(), note.size());
+    }
+    std::fflush(nullptr);
+    rsph::Comm::abort(rc);
+}
+
+int rsph_main(int argc, char** argv) {
     // Arrays of 1 MiB and more straight from mmap, returned to the system when freed. glibc's
     // default threshold rises after each such free, up to 32 MiB, after which per-particle arrays
     // come from the heap and a re-sort or rebuild can leave freed ones resident beside the new
@@ -349,12 +375,27 @@ int main(int argc, char** argv) {
     } catch (const ParamError& e) {
         std::cerr << "rsph: error: " << e.what() << "\n";
         return 2;
+    } catch (const rsph::OtherRankFailed&) {
+        return 1;  // rank 0 reports
     } catch (const std::bad_alloc&) {
-        return out_of_memory("");
+        return one_rank_failed(out_of_memory(""));
     } catch (const std::length_error&) {
-        return out_of_memory(": a size beyond what can be allocated");
+        return one_rank_failed(out_of_memory(": a size beyond what can be allocated"));
     } catch (const std::exception& e) {
         std::cerr << "rsph: error: " << e.what() << "\n";
-        return 1;
+        return one_rank_failed(1);
     }
+}
+
+// Under mpirun every rank runs the same command; rank 0 reports (the others' stdout and stderr
+// are closed, since they would repeat it), and an error that only one rank meets stops them all.
+int main(int argc, char** argv) {
+    rsph::Comm::init(&argc, &argv);
+    if (!rsph::Comm::world().root()) {
+        rank_stderr = dup(STDERR_FILENO);
+        if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) return 1;
+    }
+    const int rc = rsph_main(argc, argv);
+    rsph::Comm::finalize();
+    return rc;
 }

@@ -90,8 +90,10 @@ struct OutletBuffer {
 
     // The ghosts' state from the fluid (after the density stage; lists from the neighbour stage),
     // layer by layer outward; within a layer the ghosts are independent.
-    template <class Kernel>
-    void states(Particles<D>& p, const Box<D>& domain, const NeighbourCandidates& cand, double gamma) const {
+    // share() runs after each layer: in a distributed run the halo copies of its ghosts then take
+    // their owners' states before the next layer reads them (StepContext::share_states).
+    template <class Kernel, class Share>
+    void states(Particles<D>& p, const Box<D>& domain, const NeighbourCandidates& cand, double gamma, Share&& share) const {
         const std::size_t n = p.size();
         std::vector<std::int32_t> layer(n, -1);  // -1: not an outlet ghost
         std::vector<std::vector<std::uint32_t>> by_layer(static_cast<std::size_t>(layers) + 1);
@@ -115,6 +117,8 @@ struct OutletBuffer {
                                                       ghost_state<Kernel>(p, domain, cand.list[ghosts[k]], layer.data(),
                                                                           q.data(), L, ghosts[k], gamma, s);
                                               });
+            share();
+            for (const std::uint32_t g : ghosts) q[g] = p.rho[g] / p.p[g];  // as ghost_state sets it
         }
     }
 

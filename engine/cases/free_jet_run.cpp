@@ -85,7 +85,7 @@ struct FreeJetCase {
         // walls first: the outlet ghosts next to the floor read none of them
         ctx.ghost_states = [this, &ctx](Particles<3>& p, const NeighbourCandidates& cand) {
             mirror_wall_states<3, Kernel>(p, ctx.box, cand, ctx.eos(), ctx.body_acceleration);
-            outlets.template states<Kernel>(p, ctx.box, cand, ctx.scheme.gamma);
+            outlets.template states<Kernel>(p, ctx.box, cand, ctx.scheme.gamma, [&ctx] { ctx.share_states(); });
         };
         res.max_particles = ctx.parts.size();
         ctx.boundaries = [this](Particles<3>& p) {

@@ -17,6 +17,8 @@
 //   void write_final(const std::filesystem::path& dir);  files of a successful run
 //   void summarise(nlohmann::json& summary, const RunEnd&) const;  its fields of summary.json
 #include <chrono>
+#include <exception>
+#include <stdexcept>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -27,6 +29,8 @@
 #include "cases/registry.hpp"
 #include "cases/run_summary.hpp"
 #include "cases/scheme_keys.hpp"
+#include "distributed/comm.hpp"
+#include "distributed/domain.hpp"
 #include "driver/restart.hpp"
 #include "driver/run_loop.hpp"
 #include "io/checkpoint.hpp"
@@ -35,6 +39,11 @@
 #include "io/run_output.hpp"
 
 namespace rsph {
+
+// Thrown on the other ranks when rank 0 met an error it reports itself (main prints nothing for it).
+struct OtherRankFailed : std::runtime_error {
+    OtherRankFailed() : std::runtime_error("stopped: another rank failed") {}
+};
 
 // How the time loop ended, whatever the case.
 struct RunEnd {
@@ -86,10 +95,40 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
     } else {
         c.initialise(ctx);
     }
+    // A distributed run: every rank laid out (or read) the same particles and keeps its share;
+    // rank 0 writes every file, from the particles gathered in the global order.
+    const Comm& comm = Comm::world();
+    std::optional<Domain<Context::dimension>> domain;
+    if (comm.distributed()) {
+        domain.emplace(comm, ctx.box);
+        domain->distribute(ctx.parts);
+        ctx.domain = &*domain;
+        ctx.share_prepared_state();
+    }
     std::optional<io::RunOutput> out;
-    if (opt.out) out.emplace(io::open_run_output(*opt.out, restored_outputs, opt.restart.has_value()));
+    std::exception_ptr open_failure;
+    if (opt.out && comm.root()) {
+        try {
+            out.emplace(io::open_run_output(*opt.out, restored_outputs, opt.restart.has_value()));
+        } catch (...) {
+            open_failure = std::current_exception();
+        }
+    }
+    if (comm.any(open_failure != nullptr)) {
+        if (open_failure) std::rethrow_exception(open_failure);
+        throw OtherRankFailed();
+    }
     const std::string scheme_name(to_string(ctx.scheme.kind));
-    auto on_output = [&](Context& cx) {
+    // Call f with the run's particles as one process holds them (rank 0 only, where distributed).
+    auto with_all_particles = [&](Context& cx, auto&& f) {
+        if (!cx.domain) return f(cx);
+        Particles<Context::dimension> all = cx.domain->gather(cx.parts);
+        if (!comm.root()) return;
+        std::swap(cx.parts, all);
+        f(cx);
+        std::swap(cx.parts, all);
+    };
+    auto write_output = [&](Context& cx) {
         if (out) {
             io::SnapshotData s = io::to_snapshot(cx.parts, cx.time, cx.box, scheme_name);
             s.units = c.units();
@@ -97,9 +136,16 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
         }
         c.on_output(cx, out ? &*out : nullptr);
     };
+    auto on_output = [&](Context& context) {
+        with_all_particles(context, [&](Context& cx) { write_output(cx); });
+    };
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     auto on_checkpoint = [&](Context& cx, CheckpointState<Context>& raw) {
+        if (cx.domain) {
+            raw.parts = cx.domain->gather(raw.parts);  // after the step: no halo copies
+            if (!comm.root()) return;
+        }
         if (!out) return;
         nlohmann::json meta = checkpoint_header(cx, raw, params, schema, *out);
         meta["wall_seconds"] = end.wall_seconds_before + elapsed();
@@ -111,7 +157,7 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
     ctl.output_interval = params.real("output.interval");
     ctl.checkpoint_interval = params.real("checkpoint.interval");
     ctl.max_steps = params.real("limits.max_steps");
-    Progress progress(opt.progress, opt.progress_every);
+    Progress progress(comm.root() ? opt.progress : Progress::Mode::off, opt.progress_every);
     std::optional<io::WriteError> write_failure;  // recorded in summary.json, then thrown
     try {
         run_loop(ctx, ctl, on_output, progress, on_checkpoint);
@@ -127,6 +173,11 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
     end.time = ctx.time;
     const StageTimers timers = ctx.timers;
     const DensityDiagnostics density = ctx.density_total;
+    const std::optional<DomainStats> decomposition = domain ? std::optional(domain->stats()) : std::nullopt;
+    if (ctx.domain) {
+        ctx.parts = ctx.domain->gather(ctx.parts);  // rank 0: all of them; the others: none
+        ctx.domain = nullptr;
+    }
     c.finish(ctx, end);
     if (!out) return end;
     if (end.failure.empty()) {
@@ -143,6 +194,13 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
     j["wall_seconds_total"] = end.wall_seconds_before + end.wall_seconds;
     j["density_iteration"] = {{"requeried", density.requeried}, {"not_converged", density.not_converged},
                               {"max_iterations", density.max_iterations_used}};
+    j["ranks"] = comm.size();
+    j["threads_per_rank"] = opt.threads;
+    if (decomposition)
+        j["decomposition"] = {{"sorts", decomposition->sorts}, {"halo_exchanges", decomposition->exchanges},
+                              {"halo_widened", decomposition->widened},
+                              {"halo_fraction_rank0", decomposition->halo_fraction()},
+                              {"exchange_seconds_rank0", decomposition->exchange_seconds}};
     c.summarise(j, end);
     io::write_summary(*opt.out / "summary.json", j, write_failure);
     return end;

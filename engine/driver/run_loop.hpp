@@ -76,7 +76,19 @@ void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progres
     StepGraph<Context> graph(ctx);
     auto check = [&](bool density) {
         const std::size_t bad = first_bad_particle(ctx.parts, density);
-        if (bad != ctx.parts.size()) throw RunFailure(describe_bad_particle(ctx.parts, bad, ctx.step, ctx.time));
+        if (!ctx.domain) {
+            if (bad != ctx.parts.size()) throw RunFailure(describe_bad_particle(ctx.parts, bad, ctx.step, ctx.time));
+            return;
+        }
+        // Every rank stops alike, naming the first bad particle of the global order (what one
+        // process names); a halo copy and its owner describe it alike.
+        const Comm& comm = ctx.domain->comm();
+        const double mine = bad != ctx.parts.size() ? static_cast<double>(ctx.domain->key(bad)) : HUGE_VAL;
+        const double first = ctx.domain->min(mine);
+        if (first == HUGE_VAL) return;
+        const int from = static_cast<int>(comm.max(mine == first ? comm.rank() : -1));
+        const std::string what = comm.rank() == from ? describe_bad_particle(ctx.parts, bad, ctx.step, ctx.time) : std::string();
+        throw RunFailure(comm.broadcast(what, from));
     };
     if (!ctx.prepared) ctx.prepare();
     check(true);
@@ -126,9 +138,9 @@ void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progres
             next_checkpoint = next_after(ctx.time, ctl.checkpoint_interval);
         }
         target = std::min(next_output, next_checkpoint);
-        progress.update(ctx.time, ctx.step, ctx.dt, ctx.parts.size());
+        progress.update(ctx.time, ctx.step, ctx.dt, ctx.domain ? ctx.domain->global_count() : ctx.parts.size());
     }
-    progress.finish(ctx.time, ctx.step, ctx.parts.size());
+    progress.finish(ctx.time, ctx.step, ctx.domain ? ctx.domain->global_count() : ctx.parts.size());
 }
 
 }  // namespace rsph

@@ -14,6 +14,7 @@
 #include "core/spatial_sort.hpp"
 #include "core/eos.hpp"
 #include "core/particles.hpp"
+#include "distributed/domain.hpp"
 #include "kernels/kernel_table.hpp"
 #include "neighbours/candidates.hpp"
 #include "neighbours/kdtree.hpp"
@@ -73,6 +74,9 @@ struct StepContext {
     bool has_ghost_states() const { return static_cast<bool>(ghost_states); }
     IdealGas eos() const { return IdealGas{scheme.gamma}; }
     std::function<void(Particles<D>&)> boundaries;
+    // The decomposition of a distributed run (distributed/domain.hpp); null on one rank. The
+    // stages then work on this rank's particles and its halo copies.
+    Domain<D>* domain = nullptr;
     // Whether `boundaries` may move a particle further from where it was before the step than the
     // step itself did (then the neighbour lists are rebuilt after it, as their skin cannot tell).
     bool boundaries_move_particles = true;
@@ -123,6 +127,11 @@ struct StepContext {
         if (!has_ghost_states()) return;
         timed(Stage::boundaries, [&] { update_ghost_states(); });
     }
+    // For a boundary layer whose passes read an earlier pass's results on neighbouring ghosts
+    // (boundary/outlet_buffer.hpp's layers): the halo copies take their owners' states.
+    void share_states() {
+        if (domain) domain->refresh(parts);
+    }
     void update_ghost_states() {
         if (ghost_states) ghost_states(parts, candidates);
     }
@@ -163,9 +172,19 @@ struct StepContext {
     // invalidate them only if boundaries_move_particles.
     void stage_boundaries() {
         if (!boundaries) return;
-        timed(Stage::boundaries, [&] { boundaries(parts); });
+        timed(Stage::boundaries, [&] {
+            if (domain)
+                domain->apply_globally(parts, boundaries);
+            else
+                boundaries(parts);
+        });
         if (boundaries_move_particles) rebuild_next = true;
     }
+
+    // Just distributed over the ranks (driver/case_driver.hpp) in a prepared state (a case that
+    // balanced its state after a density stage): the halo copies and lists the next step reads,
+    // leaving every state as it is, as one process leaves it.
+    void share_prepared_state();
 
     // Bring h, rho, p, c up to date with the positions (before output, or the first step).
     void prepare() {

@@ -9,7 +9,16 @@ namespace rsph {
 template <int D, class Kernel>
 void StepContext<D, Kernel>::stage_neighbours() {
     timed(Stage::neighbours, [&] {
-        if (sort_interval && step % sort_interval == 0) {
+        const bool sort_now = sort_interval && step % sort_interval == 0;
+        if (domain) {
+            // the same sort over every rank's particles, then this step's halo copies
+            domain->drop_halo(parts);
+            if (sort_now) {
+                const auto [hsum, n] = domain->h_sum(parts);
+                domain->sort(parts, 0.25 * Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, n))));
+            }
+            domain->exchange_halo(parts, [](double h) { return Kernel::support(h); });
+        } else if (sort_now) {
             double hsum = 0.0;
             for (double hi : parts.h) hsum += hi;
             // Cells of a quarter support: a run of consecutive particles is a compact clump.
@@ -37,9 +46,38 @@ void StepContext<D, Kernel>::stage_neighbours() {
 
 template <int D, class Kernel>
 void StepContext<D, Kernel>::stage_density() {
-    timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos(), dt)); });
-    stage_ghost_states();
+    while (true) {
+        if (domain) domain->save(parts);
+        timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos(), dt)); });
+        if (!domain || domain->complete_after_density(parts, candidates, [](double h) { return Kernel::support(h); })) {
+            stage_ghost_states();  // from the fluid's new state, the halo copies' included
+            if (domain && has_ghost_states()) domain->refresh(parts);
+            break;
+        }
+        // The halo fell short of what the stage read: undo it and redo it with a wider one.
+        domain->restore(parts);
+        domain->widen();
+        timed(Stage::neighbours, [&] {
+            domain->drop_halo(parts);
+            domain->exchange_halo(parts, [](double h) { return Kernel::support(h); });
+            tree.build(parts.x, box);
+            query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
+            ++timers.neighbour_rebuilds;
+        });
+    }
     prepared = true;
+}
+
+template <int D, class Kernel>
+void StepContext<D, Kernel>::share_prepared_state() {
+    if (!domain || !prepared) return;
+    timed(Stage::neighbours, [&] {
+        domain->exchange_halo(parts, [](double h) { return Kernel::support(h); });
+        tree.build(parts.x, box);
+        query_candidates<D, Kernel>(tree, parts, density.search_margin, candidates);
+        ++timers.neighbour_rebuilds;
+        rebuild_next = false;
+    });
 }
 
 template <int D, class Kernel>
@@ -59,11 +97,15 @@ void StepContext<D, Kernel>::stage_timestep() {
 template <int D, class Kernel>
 void StepContext<D, Kernel>::stage_gradients() {
     if (!uses_gradients()) return;
-    timed(Stage::gradients, [&] { primitive_gradients<D, Kernel>(parts, box, candidates, gradients, scheme.gradient_scale); });
+    timed(Stage::gradients, [&] {
+        primitive_gradients<D, Kernel>(parts, box, candidates, gradients, scheme.gradient_scale);
+        if (domain) domain->refresh_gradients(gradients);  // the pair forces read the partners'
+    });
 }
 
 template <int D, class Kernel>
 void StepContext<D, Kernel>::stage_pair_forces() {
+    if (domain) dt = domain->min(dt);  // here, not in the timestep stage: the gradients' exchange may run beside it
     timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work,
                                                               uses_gradients() ? &gradients : nullptr, pair_block); });
 }
@@ -71,6 +113,7 @@ void StepContext<D, Kernel>::stage_pair_forces() {
 template <int D, class Kernel>
 void StepContext<D, Kernel>::stage_integrate() {
     timed(Stage::integrate, [&] { integrate(parts, box, dt, candidates.path_lengths()); });
+    if (domain) domain->drop_halo(parts);  // their motion lacked partners; the next step copies them afresh
     finish_step();
 }
 

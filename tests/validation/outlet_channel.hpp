@@ -61,7 +61,7 @@ inline ChannelRun run_channel(rsph::SchemeKind kind, double U, double t_end, boo
     ChannelRun r;
     if (buffer) {
         ctx.ghost_states = [&](rsph::Particles<2>& p, const rsph::NeighbourCandidates& cand) {
-            out.states<Context::kernel>(p, ctx.box, cand, gamma_air);
+            out.states<Context::kernel>(p, ctx.box, cand, gamma_air, [] {});
         };
         ctx.boundaries = [&](rsph::Particles<2>& p) {
             const auto c = out.exchange(p, id);
