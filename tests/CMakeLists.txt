@@ -147,3 +147,38 @@ if(RSPH_FUZZ)
     target_link_options(rsph_libfuzzer_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# Distributed runs (MPI): the decomposition's parts on 3 ranks, then whole runs on 2-4 ranks x
+# 1-2 threads, oversubscribed, bitwise against one rank (tests/mpi/check_rank_invariance.py):
+# the six tubes with every scheme, two periodic multi-D cases over several spatial sorts, and a
+# small free jet with outlet traffic, whose 4-rank checkpoint is continued on 2 ranks.
+set(RSPH_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_executable(rsph_mpi_tests mpi/test_domain.cpp)
+target_link_libraries(rsph_mpi_tests PRIVATE rsph_engine doctest::doctest rsph_warnings)
+add_test(NAME mpi_domain COMMAND ${MPIEXEC_EXECUTABLE} -n 3 --oversubscribe --bind-to none $<TARGET_FILE:rsph_mpi_tests>)
+set(RSPH_TUBES)
+foreach(t 1 2 3 4 5 6)
+  list(APPEND RSPH_TUBES --case ${PROJECT_SOURCE_DIR}/cases/shock_tube_test${t}.yaml)
+endforeach()
+set(RSPH_MPI_CHECK /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_rank_invariance.py $<TARGET_FILE:rsph>)
+add_test(NAME mpi_tubes_rsph COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_tubes_rsph ${RSPH_TUBES}
+         --runs 2x1,3x2,4x1 --set scheme=rsph)
+add_test(NAME mpi_tubes_sph COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_tubes_sph ${RSPH_TUBES}
+         --runs 2x1,4x2 --set scheme=sph)
+add_test(NAME mpi_tubes_gsph COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_tubes_gsph ${RSPH_TUBES}
+         --runs 2x2,3x1 --set scheme=gsph --set gsph.order=1)
+add_test(NAME mpi_tubes_gsph2 COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_tubes_gsph2 ${RSPH_TUBES}
+         --runs 2x1,4x1 --set scheme=gsph --set gsph.order=2)
+add_test(NAME mpi_kelvin_helmholtz COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_kh
+         --case ${PROJECT_SOURCE_DIR}/cases/kelvin_helmholtz.yaml --runs 2x1,3x2,4x1
+         --set n=32 --set t_end=0.2 --set output.interval=0.1)
+add_test(NAME mpi_sedov_gsph2 COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_sedov
+         --case ${PROJECT_SOURCE_DIR}/cases/sedov.yaml --runs 2x1,4x1
+         --set n=16 --set t_end=0.02 --set output.interval=0.01 --set scheme=gsph --set gsph.order=2)
+# 40 m box: the jet's head reaches the outlets, so gas leaves and ghosts enter and are deleted.
+add_test(NAME mpi_free_jet COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_free_jet
+         --case ${PROJECT_SOURCE_DIR}/cases/free_jet_small.yaml --runs 2x1,4x1
+         --set box.x=40 --set box.y=40 --set box.z=40 --set t_end=0.12 --set output.interval=0.04
+         --restart-from 4x1 --restart-on 2 --t-split 0.04)
+set_tests_properties(mpi_domain mpi_tubes_rsph mpi_tubes_sph mpi_tubes_gsph mpi_tubes_gsph2 mpi_kelvin_helmholtz
+                     mpi_sedov_gsph2 mpi_free_jet PROPERTIES ENVIRONMENT "${RSPH_MPI_ENV}" LABELS mpi)

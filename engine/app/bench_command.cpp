@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include <sys/resource.h>
@@ -12,6 +13,8 @@
 #include "cases/lattice_box.hpp"
 #include "cases/scheme_keys.hpp"
 #include "core/activity.hpp"
+#include "distributed/comm.hpp"
+#include "distributed/domain.hpp"
 #include "graph/step_graph.hpp"
 #include "io/limits.hpp"
 
@@ -55,36 +58,57 @@ int bench_dim(const BenchOptions& opt) {
     box.density_jump = opt.density_jump;
     activity::set("setting up the bench box (" + io::count_text(particles) + " particles)");
     make_lattice_box<D>(box, ctx);
+    // Under mpirun: every rank laid out the box and keeps its share (driver/case_driver.hpp).
+    const Comm& comm = Comm::world();
+    std::optional<Domain<D>> domain;
+    if (comm.distributed()) {
+        domain.emplace(comm, ctx.box);
+        domain->distribute(ctx.parts);
+        ctx.domain = &*domain;
+        ctx.prepared = false;
+    }
 
     StepGraph<StepContext<D, Kernel>> graph(ctx);
     ctx.dt_limit = 1e30;
     graph.run_step();  // warm-up: first tree, allocations
     ctx.timers = {};
     ctx.density_total = {};
+    const DomainStats before = domain ? domain->stats() : DomainStats{};
     const std::size_t rebuilds_before = ctx.timers.neighbour_rebuilds;
     const auto t0 = std::chrono::steady_clock::now();
     for (int s = 0; s < opt.steps; ++s) {
         ctx.dt_limit = 1e30;
         graph.run_step();
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double n = static_cast<double>(ctx.parts.size());
-    const double neighbours = static_cast<double>(ctx.neighbour_stats.interactions) / n;
+    const double wall = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double local = static_cast<double>(ctx.parts.size());  // with the halo copies, where distributed
+    const double n = domain ? static_cast<double>(domain->global_count()) : local;
+    const double neighbours = static_cast<double>(ctx.neighbour_stats.interactions) / local;
     const double ups = n * opt.steps / wall;
+    const int cores = opt.threads * comm.size();
     nlohmann::json j;
     j["dim"] = D;
     j["scheme"] = opt.scheme;
     j["kernel"] = opt.kernel;
     j["h_factor"] = ctx.density.h_factor;
     j["density_jump"] = opt.density_jump;
-    j["particles"] = ctx.parts.size();
+    j["particles"] = static_cast<std::size_t>(n);
+    j["ranks"] = comm.size();
     j["mean_neighbours"] = neighbours;
     j["steps"] = opt.steps;
     j["threads"] = opt.threads;
     j["pair_block"] = ctx.pair_block;
     j["wall_seconds_per_step"] = wall / opt.steps;
     j["particle_updates_per_second"] = ups;
-    j["neighbour_interactions_per_second_per_core"] = ups * neighbours / opt.threads;
+    j["neighbour_interactions_per_second_per_core"] = ups * neighbours / cores;
+    if (domain) {
+        // rank 0's: its halo copies per own particle, and its seconds in exchanges, refreshes,
+        // sorts, reductions and the waits in them
+        const DomainStats& d = domain->stats();
+        j["halo_fraction"] = domain->halo_fraction_now();
+        j["exchange_seconds_per_step"] = (d.exchange_seconds - before.exchange_seconds) / opt.steps;
+        j["halo_exchanges"] = d.exchanges - before.exchanges;
+    }
     // Steps whose neighbour stage queried every particle (the others kept the lists, see
     // neighbours/candidates.hpp), and particles re-queried alone in the density stage.
     j["neighbour_rebuilds"] = ctx.timers.neighbour_rebuilds - rebuilds_before;

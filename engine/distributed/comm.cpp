@@ -154,15 +154,27 @@ std::vector<std::vector<char>> Comm::exchange(const std::vector<std::vector<char
     const std::vector<int> scount = int_counts(sn, "exchange");
     std::vector<int> rcount(n);
     check(MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, MPI_COMM_WORLD), "MPI_Alltoall");
-    const std::vector<int> sdisp = displacements(scount, "exchange"), rdisp = displacements(rcount, "exchange");
-    std::vector<char> sbuf(static_cast<std::size_t>(sdisp.back()) + static_cast<std::size_t>(scount.back()));
-    for (std::size_t r = 0; r < n; ++r) std::copy(send[r].begin(), send[r].end(), sbuf.begin() + sdisp[r]);
-    std::vector<char> rbuf(static_cast<std::size_t>(rdisp.back()) + static_cast<std::size_t>(rcount.back()));
-    check(MPI_Alltoallv(sbuf.data(), scount.data(), sdisp.data(), MPI_CHAR, rbuf.data(), rcount.data(), rdisp.data(), MPI_CHAR,
-                        MPI_COMM_WORLD),
-          "MPI_Alltoallv");
+    // Straight from and into the per-rank buffers: no staging copies.
     std::vector<std::vector<char>> out(n);
-    for (std::size_t r = 0; r < n; ++r) out[r].assign(rbuf.begin() + rdisp[r], rbuf.begin() + rdisp[r] + rcount[r]);
+    std::vector<MPI_Request> req;
+    req.reserve(2 * n);
+    for (std::size_t r = 0; r < n; ++r) {
+        if (r == static_cast<std::size_t>(rank_)) {
+            out[r] = send[r];
+            continue;
+        }
+        if (rcount[r] > 0) {
+            out[r].resize(static_cast<std::size_t>(rcount[r]));
+            req.emplace_back();
+            check(MPI_Irecv(out[r].data(), rcount[r], MPI_CHAR, static_cast<int>(r), 72, MPI_COMM_WORLD, &req.back()), "MPI_Irecv");
+        }
+    }
+    for (std::size_t r = 0; r < n; ++r) {
+        if (r == static_cast<std::size_t>(rank_) || scount[r] == 0) continue;
+        req.emplace_back();
+        check(MPI_Isend(send[r].data(), scount[r], MPI_CHAR, static_cast<int>(r), 72, MPI_COMM_WORLD, &req.back()), "MPI_Isend");
+    }
+    check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
     return out;
 }
 

@@ -42,7 +42,8 @@ namespace rsph {
 
 // What the decomposition did over a run, for `rsph bench` and summary.json.
 struct DomainStats {
-    std::uint64_t exchanges = 0;   // halo exchanges (one per neighbour stage)
+    std::uint64_t exchanges = 0;   // halo exchanges (new copies chosen)
+    std::uint64_t kept = 0;        // neighbour stages that kept the copies (refreshed them)
     std::uint64_t widened = 0;     // density stages redone with a wider halo
     std::uint64_t sorts = 0;       // global sorts (with migration)
     double owned_sum = 0.0;        // own particles, summed over the exchanges
@@ -74,10 +75,16 @@ public:
         halo_.assign(e - b, 0);
         cost_.assign(e - b, 1);
         next_key_ = n;
+        halo_valid_ = false;
     }
 
     bool has_halo() const { return std::find(halo_.begin(), halo_.end(), 1) != halo_.end(); }
     bool is_halo(std::size_t i) const { return halo_[i] != 0; }
+    // Halo copies per own particle, now.
+    double halo_fraction_now() const {
+        const auto copies = static_cast<double>(std::count(halo_.begin(), halo_.end(), 1));
+        return copies / std::max(1.0, static_cast<double>(halo_.size()) - copies);
+    }
     std::size_t global_count() const {
         std::uint64_t own = 0;
         for (auto h : halo_) own += h == 0;
@@ -160,34 +167,11 @@ public:
         ++stats_.exchanges;
         const std::size_t n = p.size();
         const auto R = static_cast<std::size_t>(comm_.size()), me = static_cast<std::size_t>(comm_.rank());
-        // This rank's blocks, every rank's.
-        std::vector<Block> mine;
-        for (std::size_t b0 = 0; b0 < n; b0 += block_size) {
-            Block bl;
-            bl.first = b0;
-            bl.last = std::min(n, b0 + block_size);
-            bl.lo = p.x[b0];
-            bl.hi = p.x[b0];
-            bl.reach = 0.0;
-            for (std::size_t i = b0; i < bl.last; ++i) {
-                bl.lo = bl.lo.cwiseMin(p.x[i]);
-                bl.hi = bl.hi.cwiseMax(p.x[i]);
-                bl.reach = std::max(bl.reach, margin_ * support(p.h[i]));
-            }
-            mine.push_back(bl);
-        }
-        own_blocks_ = mine;
-        std::vector<char> bytes(mine.size() * sizeof(Block));
-        if (!mine.empty()) std::memcpy(bytes.data(), mine.data(), bytes.size());
-        const auto all = comm_.all_gather(bytes);
-        blocks_.assign(R, {});
-        for (std::size_t r = 0; r < R; ++r) {
-            blocks_[r].resize(all[r].size() / sizeof(Block));
-            if (!blocks_[r].empty()) std::memcpy(blocks_[r].data(), all[r].data(), all[r].size());
-        }
+        const double select = margin_ + skin;  // the skin lets the copies serve several steps (keep_halo)
+        make_blocks(p, support, select);
         send_.assign(R, {});
         std::vector<const Block*> near;
-        for (const Block& B : mine) {
+        for (const Block& B : own_blocks_) {
             for (std::size_t r = 0; r < R; ++r) {
                 if (r == me) continue;
                 near.clear();
@@ -196,8 +180,9 @@ public:
                     if (box_gap2(B, b) < reach * reach) near.push_back(&b);
                 }
                 if (near.empty()) continue;
-                for (std::size_t i = B.first; i < B.last; ++i) {
-                    const double own = margin_ * support(p.h[i]);
+                for (std::size_t k = B.first; k < B.last; ++k) {
+                    const std::size_t i = own_idx_[k];
+                    const double own = select * support(p.h[i]);
                     for (const Block* b : near) {
                         const double reach = std::max(own, b->reach);
                         if (point_gap2(p.x[i], *b) < reach * reach) {
@@ -229,21 +214,70 @@ public:
         std::vector<std::uint32_t> place(p.size());
         for (std::size_t j = 0; j < order.size(); ++j) place[order[j]] = static_cast<std::uint32_t>(j);
         permute(p, order);
-        for (auto& s : send_)
-            for (auto& i : s) i = place[i];
+        for (auto& sl : send_)
+            for (auto& i : sl) i = place[i];
         recv_.assign(R, {});
         for (std::size_t r = 0; r < R; ++r)
             if (r != me)
-                for (std::size_t i = from[r]; i < (r + 1 < R ? from[r + 1] : from[R]); ++i) recv_[r].push_back(place[i]);
-        // the own particles keep their relative order: the k-th is in block k / block_size
-        member_block_.assign(p.size(), -1);
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (!halo_[i]) member_block_[i] = static_cast<int>(k++ / block_size);
+                for (std::size_t i = from[r]; i < from[r + 1]; ++i) recv_[r].push_back(place[i]);
+        // this rank's blocks again, in the merged arrays and with the reach the checks use
+        make_own_blocks(p, support, margin_);
+        halo_valid_ = true;
         stats_.owned_sum += static_cast<double>(n);
         stats_.halo_sum += static_cast<double>(p.size() - n);
         stats_.exchange_seconds += seconds_since(t0);
     }
+
+    // Between sorts: the halo copies take their owners' state (which the integration left alone),
+    // the lists' record of motion grows by each copy's displacement, and every rank checks that
+    // its copies still hold every particle within the reach of its blocks, as a new exchange
+    // would select them. False (every rank agreeing) when they do not: then exchange afresh.
+    template <class Support>
+    bool keep_halo(Particles<D>& p, NeighbourCandidates& cand, Support&& support) {
+        if (!halo_valid_) return false;
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto R = static_cast<std::size_t>(comm_.size()), me = static_cast<std::size_t>(comm_.rank());
+        std::vector<Vec<D>> before;
+        for (std::size_t r = 0; r < R; ++r)
+            for (const std::uint32_t i : recv_[r]) before.push_back(p.x[i]);
+        refresh(p);
+        if (cand.moved.size() == p.size()) {
+            std::size_t k = 0;
+            for (std::size_t r = 0; r < R; ++r)
+                for (const std::uint32_t i : recv_[r]) cand.moved[i] += box_.displacement(p.x[i], before[k++]).norm();
+        }
+        make_blocks(p, support, margin_);
+        bool missing = false;
+        std::vector<const Block*> near;
+        for (const Block& B : own_blocks_) {
+            for (std::size_t r = 0; r < R && !missing; ++r) {
+                if (r == me) continue;
+                near.clear();
+                for (const Block& b : blocks_[r]) {
+                    const double reach = std::max(B.reach, b.reach);
+                    if (box_gap2(B, b) < reach * reach) near.push_back(&b);
+                }
+                for (std::size_t k = B.first; k < B.last && !missing && !near.empty(); ++k) {
+                    const std::size_t i = own_idx_[k];
+                    const double own = margin_ * support(p.h[i]);
+                    for (const Block* b : near) {
+                        const double reach = std::max(own, b->reach);
+                        if (point_gap2(p.x[i], *b) < reach * reach) {
+                            missing = !std::binary_search(send_[r].begin(), send_[r].end(), static_cast<std::uint32_t>(i));
+                            break;
+                        }
+                    }
+                }
+            }
+            if (missing) break;
+        }
+        missing = comm_.any(missing);
+        stats_.exchange_seconds += seconds_since(t0);
+        if (!missing) ++stats_.kept;
+        return !missing;
+    }
+
+    const std::uint8_t* halo_mask() const { return halo_.data(); }
 
     void save(const Particles<D>& p) { saved_ = p; }
     void restore(Particles<D>& p) { p = saved_; }
@@ -318,6 +352,7 @@ public:
     // Remove the halo copies (after the integration: their motion was computed without all
     // their partners).
     void drop_halo(Particles<D>& p) {
+        halo_valid_ = false;
         if (!has_halo()) return;
         p.compact(halo_);
         compact_extra(gkey_);
@@ -362,21 +397,24 @@ public:
     }
 
     // Run a case's boundary rules (which may add, remove and move particles, in index order,
-    // with global rules such as batch deletion) on every rank's particles at once, as one process
-    // runs them: gathered to rank 0 in the global order, changed there, sent back. A particle
-    // keeps its rank and key (found by its id, unique and stable); new ones, appended after all
-    // others as one process appends them, go to the last rank with the next keys, so every
-    // rank's particles stay one contiguous range of the global order. Called after the
-    // integration, without halo copies.
+    // with global rules such as batch deletion) on every rank's own particles at once, as one
+    // process runs them: gathered to rank 0 in the global order, changed there, sent back. A
+    // particle keeps its rank and key (found by its id, unique and stable); new ones, appended
+    // after all others as one process appends them, go to the last rank with the next keys, so
+    // every rank's particles stay one contiguous range of the global order. Where a rank's
+    // particles come back the same ones in the same order, with new ones after them, they are
+    // written in place and the new ones appended (the neighbour lists stay valid, as on one
+    // process); otherwise its halo copies are dropped and its arrays replaced.
     template <class F>
     void apply_globally(Particles<D>& p, F&& rules) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto R = static_cast<std::size_t>(comm_.size());
-        std::vector<std::uint32_t> all_idx(p.size());
-        std::iota(all_idx.begin(), all_idx.end(), 0u);
-        std::vector<std::int32_t> rank(p.size(), comm_.rank());
+        std::vector<std::uint32_t> own;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (!halo_[i]) own.push_back(static_cast<std::uint32_t>(i));
+        const std::vector<std::int32_t> rank(p.size(), comm_.rank());
         std::vector<char> buf;
-        pack_particles(buf, p, all_idx, gkey_, cost_, rank);
+        pack_particles(buf, p, own, gkey_, cost_, rank);
         const auto got = comm_.gather(buf);
         std::vector<std::vector<char>> out(R);
         if (comm_.root()) {
@@ -418,13 +456,35 @@ public:
         const auto t2 = std::chrono::steady_clock::now();
         const auto back = comm_.exchange(out);
         Particles<D> q;
-        gkey_.clear();
-        cost_.clear();
+        std::vector<std::uint64_t> keys, costs;
         std::size_t at = 0;
-        unpack_particles(back[0], at, q, gkey_, cost_);
-        q.generation = p.generation + 1;
-        p = std::move(q);
-        halo_.assign(p.size(), 0);
+        unpack_particles(back[0], at, q, keys, costs);
+        bool same = q.size() >= own.size();
+        for (std::size_t k = 0; k < own.size() && same; ++k) same = q.id[k] == p.id[own[k]];
+        if (!comm_.any(!same)) {  // every rank alike, so that they keep or drop their copies together
+            std::vector<std::uint32_t> first(own.size()), rest(q.size() - own.size());
+            std::iota(first.begin(), first.end(), 0u);
+            std::iota(rest.begin(), rest.end(), static_cast<std::uint32_t>(own.size()));
+            std::vector<char> b;
+            pack_particles(b, q, first);
+            unpack_into(b, p, own);
+            b.clear();
+            pack_particles(b, q, rest, keys, costs);
+            const std::uint64_t generation = p.generation;  // appending keeps every index
+            std::size_t at2 = 0;
+            unpack_particles(b, at2, p, gkey_, cost_);
+            p.generation = generation;
+            halo_.resize(p.size(), 0);
+        } else {
+            q.generation = p.generation + 1;
+            p = std::move(q);
+            gkey_ = std::move(keys);
+            cost_ = std::move(costs);
+            halo_.assign(p.size(), 0);
+            send_.clear();
+            recv_.clear();
+            halo_valid_ = false;
+        }
         stats_.exchange_seconds += seconds_since(t2);
     }
 
@@ -432,12 +492,51 @@ public:
     std::uint64_t key(std::size_t i) const { return gkey_[i]; }
 
 private:
-    static constexpr std::size_t block_size = 256;
+    static constexpr std::size_t block_size = 64;
+    static constexpr double skin = 0.25;  // in supports, beyond margin_, when copies are chosen
     struct Block {
-        std::size_t first = 0, last = 0;  // local indices at the exchange (own arrays only)
+        std::size_t first = 0, last = 0;  // its members: own_idx_[first, last)
         Vec<D> lo, hi;
         double reach = 0.0;  // margin * support of the block's largest h
     };
+
+    // This rank's blocks of consecutive own particles (own_idx_[first, last)), reach = margin *
+    // support of the block's largest h.
+    template <class Support>
+    void make_own_blocks(const Particles<D>& p, Support&& support, double margin) {
+        own_idx_.clear();
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (!halo_[i]) own_idx_.push_back(static_cast<std::uint32_t>(i));
+        own_blocks_.clear();
+        member_block_.assign(p.size(), -1);
+        for (std::size_t b0 = 0; b0 < own_idx_.size(); b0 += block_size) {
+            Block bl;
+            bl.first = b0;
+            bl.last = std::min(own_idx_.size(), b0 + block_size);
+            bl.lo = bl.hi = p.x[own_idx_[b0]];
+            for (std::size_t k = b0; k < bl.last; ++k) {
+                const std::size_t i = own_idx_[k];
+                bl.lo = bl.lo.cwiseMin(p.x[i]);
+                bl.hi = bl.hi.cwiseMax(p.x[i]);
+                bl.reach = std::max(bl.reach, margin * support(p.h[i]));
+                member_block_[i] = static_cast<int>(own_blocks_.size());
+            }
+            own_blocks_.push_back(bl);
+        }
+    }
+    // ... and every rank's (blocks_).
+    template <class Support>
+    void make_blocks(const Particles<D>& p, Support&& support, double margin) {
+        make_own_blocks(p, support, margin);
+        std::vector<char> bytes(own_blocks_.size() * sizeof(Block));
+        if (!own_blocks_.empty()) std::memcpy(bytes.data(), static_cast<const void*>(own_blocks_.data()), bytes.size());
+        const auto all = comm_.all_gather(bytes);
+        blocks_.assign(all.size(), {});
+        for (std::size_t r = 0; r < all.size(); ++r) {
+            blocks_[r].resize(all[r].size() / sizeof(Block));
+            if (!blocks_[r].empty()) std::memcpy(static_cast<void*>(blocks_[r].data()), all[r].data(), all[r].size());
+        }
+    }
 
     static double seconds_since(std::chrono::steady_clock::time_point t0) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -527,6 +626,7 @@ private:
     const Comm& comm_;
     Box<D> box_;
     double margin_ = 1.25;  // halo reach in supports (see the top); widened when it falls short
+    bool halo_valid_ = false;  // the copies of the last exchange are in place (the same on every rank)
     std::vector<std::uint64_t> gkey_;  // global order key of each local particle
     std::uint64_t next_key_ = 0;       // the key of the next particle appended (rank 0 assigns them)
     std::vector<std::uint8_t> halo_;   // 1: a copy of another rank's particle
@@ -536,6 +636,7 @@ private:
     std::vector<std::vector<std::uint32_t>> send_;  // own particles copied to each rank (local indices, ascending)
     std::vector<std::vector<std::uint32_t>> recv_;  // where each rank's copies are (in its send order)
     std::vector<int> member_block_;                 // own particle -> own block
+    std::vector<std::uint32_t> own_idx_;            // local indices of the own particles, ascending
     Particles<D> saved_;
     DomainStats stats_;
 };

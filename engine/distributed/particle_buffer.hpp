@@ -26,7 +26,7 @@ template <class T>
 T take(const std::vector<char>& buf, std::size_t& at) {
     if (at + sizeof(T) > buf.size()) throw std::runtime_error("particle buffer shorter than its records");
     T v;
-    std::memcpy(&v, buf.data() + at, sizeof(T));
+    std::memcpy(static_cast<void*>(&v), buf.data() + at, sizeof(T));
     at += sizeof(T);
     return v;
 }
@@ -37,15 +37,23 @@ T take(const std::vector<char>& buf, std::size_t& at) {
 template <int D, class... Extra>
 void pack_particles(std::vector<char>& buf, Particles<D>& p, const std::vector<std::uint32_t>& idx,
                     const std::vector<Extra>&... extra) {
-    detail::put<std::uint64_t>(buf, idx.size());
-    p.for_each_array([&](auto& arr) {
-        for (const std::uint32_t i : idx) detail::put(buf, arr[i]);
-    });
-    (
-        [&](const auto& e) {
-            for (const std::uint32_t i : idx) detail::put(buf, e[i]);
-        }(extra),
-        ...);
+    std::size_t bytes = sizeof(std::uint64_t);
+    p.for_each_array([&](auto& arr) { bytes += idx.size() * sizeof(arr[0]); });
+    ((bytes += idx.size() * sizeof(Extra)), ...);
+    std::size_t at = buf.size();
+    buf.resize(at + bytes);
+    const std::uint64_t n = idx.size();
+    std::memcpy(buf.data() + at, &n, sizeof n);
+    at += sizeof n;
+    auto copy = [&](const auto& arr) {
+        constexpr std::size_t size = sizeof(arr[0]);
+        for (const std::uint32_t i : idx) {
+            std::memcpy(buf.data() + at, static_cast<const void*>(&arr[i]), size);
+            at += size;
+        }
+    };
+    p.for_each_array(copy);
+    (copy(extra), ...);
 }
 
 // Append the particles of one packed record to p and to the extra arrays; returns how many.

@@ -173,7 +173,7 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
     end.time = ctx.time;
     const StageTimers timers = ctx.timers;
     const DensityDiagnostics density = ctx.density_total;
-    const std::optional<DomainStats> decomposition = domain ? std::optional(domain->stats()) : std::nullopt;
+    const DomainStats decomposition = domain ? domain->stats() : DomainStats{};
     if (ctx.domain) {
         ctx.parts = ctx.domain->gather(ctx.parts);  // rank 0: all of them; the others: none
         ctx.domain = nullptr;
@@ -196,11 +196,11 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
                               {"max_iterations", density.max_iterations_used}};
     j["ranks"] = comm.size();
     j["threads_per_rank"] = opt.threads;
-    if (decomposition)
-        j["decomposition"] = {{"sorts", decomposition->sorts}, {"halo_exchanges", decomposition->exchanges},
-                              {"halo_widened", decomposition->widened},
-                              {"halo_fraction_rank0", decomposition->halo_fraction()},
-                              {"exchange_seconds_rank0", decomposition->exchange_seconds}};
+    if (comm.distributed())
+        j["decomposition"] = {{"sorts", decomposition.sorts}, {"halo_exchanges", decomposition.exchanges},
+                              {"halo_kept", decomposition.kept}, {"halo_widened", decomposition.widened},
+                              {"halo_fraction_rank0", decomposition.halo_fraction()},
+                              {"exchange_seconds_rank0", decomposition.exchange_seconds}};
     c.summarise(j, end);
     io::write_summary(*opt.out / "summary.json", j, write_failure);
     return end;

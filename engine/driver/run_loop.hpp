@@ -48,9 +48,9 @@ struct NoCheckpoint {
 // particles collapse onto each other, a step before positions turn NaN, and names the culprit
 // rather than a neighbour it poisons.
 template <int D>
-std::size_t first_bad_particle(const Particles<D>& p, bool check_density) {
+std::size_t first_bad_particle(const Particles<D>& p, bool check_density, const std::uint8_t* skip = nullptr) {
     return parallel_find_first(p.size(), [&](std::size_t i) {
-        if (p.kind[i] != ParticleKind::fluid) return false;
+        if (p.kind[i] != ParticleKind::fluid || (skip && skip[i])) return false;
         if (!p.x[i].allFinite() || !p.v[i].allFinite() || !std::isfinite(p.e[i]) || !(p.e[i] > 0.0)) return true;
         if (!std::isfinite(p.h[i]) || !(p.h[i] > 0.0)) return true;
         return check_density && (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0));
@@ -75,13 +75,13 @@ void run_loop(Context& ctx, const RunControl& ctl, OnOutput&& on_output, Progres
               OnCheckpoint&& on_checkpoint = {}) {
     StepGraph<Context> graph(ctx);
     auto check = [&](bool density) {
-        const std::size_t bad = first_bad_particle(ctx.parts, density);
+        const std::size_t bad = first_bad_particle(ctx.parts, density, ctx.domain ? ctx.domain->halo_mask() : nullptr);
         if (!ctx.domain) {
             if (bad != ctx.parts.size()) throw RunFailure(describe_bad_particle(ctx.parts, bad, ctx.step, ctx.time));
             return;
         }
         // Every rank stops alike, naming the first bad particle of the global order (what one
-        // process names); a halo copy and its owner describe it alike.
+        // process names), found by its owner.
         const Comm& comm = ctx.domain->comm();
         const double mine = bad != ctx.parts.size() ? static_cast<double>(ctx.domain->key(bad)) : HUGE_VAL;
         const double first = ctx.domain->min(mine);

@@ -11,13 +11,17 @@ void StepContext<D, Kernel>::stage_neighbours() {
     timed(Stage::neighbours, [&] {
         const bool sort_now = sort_interval && step % sort_interval == 0;
         if (domain) {
-            // the same sort over every rank's particles, then this step's halo copies
-            domain->drop_halo(parts);
-            if (sort_now) {
-                const auto [hsum, n] = domain->h_sum(parts);
-                domain->sort(parts, 0.25 * Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, n))));
+            // The same sort over every rank's particles, then new halo copies; between sorts the
+            // copies take their owners' state while they still cover the reach.
+            const auto support = [](double h) { return Kernel::support(h); };
+            if (sort_now || !domain->keep_halo(parts, candidates, support)) {
+                domain->drop_halo(parts);
+                if (sort_now) {
+                    const auto [hsum, n] = domain->h_sum(parts);
+                    domain->sort(parts, 0.25 * Kernel::support(hsum / static_cast<double>(std::max<std::size_t>(1, n))));
+                }
+                domain->exchange_halo(parts, support);
             }
-            domain->exchange_halo(parts, [](double h) { return Kernel::support(h); });
         } else if (sort_now) {
             double hsum = 0.0;
             for (double hi : parts.h) hsum += hi;
@@ -48,8 +52,20 @@ template <int D, class Kernel>
 void StepContext<D, Kernel>::stage_density() {
     while (true) {
         if (domain) domain->save(parts);
-        timed(Stage::density, [&] { record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos(), dt)); });
+        timed(Stage::density, [&] {
+            record_density(summation_density<D, Kernel>(parts, box, tree, candidates, density, eos(), dt,
+                                                         domain ? domain->halo_mask() : nullptr));
+        });
         if (!domain || domain->complete_after_density(parts, candidates, [](double h) { return Kernel::support(h); })) {
+            if (domain) {
+                // The halo copies were not solved, but their lists must cover their new h as a
+                // solved particle's do: the pairs stage finds a partner's extras from its side.
+                const std::uint8_t* halo = domain->halo_mask();
+                parallel_for(parts.size(), [&](std::size_t b) {
+                    if (halo[b] && Kernel::support(parts.h[b]) > candidates.guaranteed(b))
+                        requery(tree, parts.x, b, Kernel::support(parts.h[b]) * density.search_margin, candidates);
+                });
+            }
             stage_ghost_states();  // from the fluid's new state, the halo copies' included
             if (domain && has_ghost_states()) domain->refresh(parts);
             break;
@@ -112,8 +128,8 @@ void StepContext<D, Kernel>::stage_pair_forces() {
 
 template <int D, class Kernel>
 void StepContext<D, Kernel>::stage_integrate() {
-    timed(Stage::integrate, [&] { integrate(parts, box, dt, candidates.path_lengths()); });
-    if (domain) domain->drop_halo(parts);  // their motion lacked partners; the next step copies them afresh
+    // halo copies stay put: their forces lacked partners, and they take their owners' state next
+    timed(Stage::integrate, [&] { integrate(parts, box, dt, candidates.path_lengths(), domain ? domain->halo_mask() : nullptr); });
     finish_step();
 }
 

@@ -54,9 +54,11 @@ double h_from_density(double m, double rho, double h_factor) {
 template <int D, class Kernel>
 class SummationDensity {
 public:
+    // skip (optional): particles not solved (a distributed run's halo copies, which take their
+    // owners' results afterwards).
     SummationDensity(Particles<D>& parts, const Box<D>& box, KdTree<D>& tree, NeighbourCandidates& cand,
-                     const DensityParams& prm, const IdealGas& eos, double dt_moved)
-        : parts_(parts), box_(box), tree_(tree), cand_(cand), prm_(prm), eos_(eos), dt_moved_(dt_moved), need_(parts.size(), 0.0),
+                     const DensityParams& prm, const IdealGas& eos, double dt_moved, const std::uint8_t* skip = nullptr)
+        : parts_(parts), box_(box), tree_(tree), cand_(cand), prm_(prm), eos_(eos), dt_moved_(dt_moved), skip_(skip), need_(parts.size(), 0.0),
           hf_d_(std::pow(prm.h_factor, D)), taylor_step_(0.1 * std::sqrt(prm.tolerance)) {}
 
     // First pass over [begin, end): true if every particle there was solved (none waits for a
@@ -117,6 +119,7 @@ private:
     // iterate's support. The iteration only reads the list, so a re-run after a re-query repeats
     // the same iterates.
     [[RSPH_VECTOR_CLONES]] bool solve(std::size_t a, Scratch& s) {
+        if (skip_ && skip_[a]) return true;
         if (parts_.kind[a] != ParticleKind::fluid) {  // prescribed state; its list must still cover h
             if (Kernel::support(parts_.h[a]) > cand_.guaranteed(a)) {
                 need_[a] = Kernel::support(parts_.h[a]);
@@ -226,6 +229,7 @@ private:
     const DensityParams& prm_;
     const IdealGas eos_;
     const double dt_moved_;  // the step the particles moved since the last solve (0: none)
+    const std::uint8_t* skip_;
     // > 0: the radius particle a's list must cover before it can be solved (its list is
     // re-queried); < 0: re-queried, solved
     std::vector<double> need_;
@@ -239,8 +243,8 @@ private:
 template <int D, class Kernel>
 DensityDiagnostics summation_density(Particles<D>& parts, const Box<D>& box, KdTree<D>& tree,
                                      NeighbourCandidates& cand, const DensityParams& prm,
-                                     const IdealGas& eos, double dt_moved = 0.0) {
-    SummationDensity<D, Kernel> stage(parts, box, tree, cand, prm, eos, dt_moved);
+                                     const IdealGas& eos, double dt_moved = 0.0, const std::uint8_t* skip = nullptr) {
+    SummationDensity<D, Kernel> stage(parts, box, tree, cand, prm, eos, dt_moved, skip);
     parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) { stage.solve_range(begin, end); });
     return stage.finish();
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // Advance one step. Every particle moves with its vhalf: x += dt vhalf. A fluid particle's vhalf is
 // x* of the pair-force stage, the time-centred velocity of eq. (25) (time_centred) or the old
 // velocity (forward Euler, the paper's choice for SPH), and it evolves: v += dt a,
@@ -36,9 +37,15 @@ void integrate_range(Particles<D>& parts, const Box<D>& box, double dt, std::siz
     for (std::size_t i = begin; i < end; ++i) integrate_one(parts, box, dt, i, path);
 }
 
+// skip (optional): particles left where they are (a distributed run's halo copies, which take
+// their owners' state at the next step instead).
 template <int D>
-void integrate(Particles<D>& parts, const Box<D>& box, double dt, double* path = nullptr) {
-    parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) { integrate_range(parts, box, dt, begin, end, path); });
+void integrate(Particles<D>& parts, const Box<D>& box, double dt, double* path = nullptr, const std::uint8_t* skip = nullptr) {
+    parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
+        if (!skip) return integrate_range(parts, box, dt, begin, end, path);
+        for (std::size_t i = begin; i < end; ++i)
+            if (!skip[i]) integrate_one(parts, box, dt, i, path);
+    });
 }
 
 }  // namespace rsph
