@@ -146,8 +146,12 @@ double Comm::ordered_sum(const std::vector<double>& v) const {
     return s;
 }
 
-std::vector<std::vector<char>> Comm::exchange(const std::vector<std::vector<char>>& send) const {
-    if (!distributed()) return {send.at(0)};
+void Comm::exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& out) const {
+    if (!distributed()) {
+        out.resize(1);
+        out[0] = send.at(0);
+        return;
+    }
     const auto n = static_cast<std::size_t>(size_);
     std::vector<std::size_t> sn(n);
     for (std::size_t r = 0; r < n; ++r) sn[r] = send[r].size();
@@ -155,7 +159,7 @@ std::vector<std::vector<char>> Comm::exchange(const std::vector<std::vector<char
     std::vector<int> rcount(n);
     check(MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, MPI_COMM_WORLD), "MPI_Alltoall");
     // Straight from and into the per-rank buffers: no staging copies.
-    std::vector<std::vector<char>> out(n);
+    out.resize(n);
     std::vector<MPI_Request> req;
     req.reserve(2 * n);
     for (std::size_t r = 0; r < n; ++r) {
@@ -163,8 +167,8 @@ std::vector<std::vector<char>> Comm::exchange(const std::vector<std::vector<char
             out[r] = send[r];
             continue;
         }
+        out[r].resize(static_cast<std::size_t>(rcount[r]));
         if (rcount[r] > 0) {
-            out[r].resize(static_cast<std::size_t>(rcount[r]));
             req.emplace_back();
             check(MPI_Irecv(out[r].data(), rcount[r], MPI_CHAR, static_cast<int>(r), 72, MPI_COMM_WORLD, &req.back()), "MPI_Irecv");
         }
@@ -175,7 +179,6 @@ std::vector<std::vector<char>> Comm::exchange(const std::vector<std::vector<char
         check(MPI_Isend(send[r].data(), scount[r], MPI_CHAR, static_cast<int>(r), 72, MPI_COMM_WORLD, &req.back()), "MPI_Isend");
     }
     check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
-    return out;
 }
 
 std::vector<std::vector<char>> Comm::all_gather(const std::vector<char>& mine) const {
@@ -193,25 +196,29 @@ std::vector<std::vector<char>> Comm::all_gather(const std::vector<char>& mine) c
     return out;
 }
 
-std::vector<std::vector<char>> Comm::gather(const std::vector<char>& mine) const {
-    if (!distributed()) return {mine};
+void Comm::gather(const std::vector<char>& mine, std::vector<std::vector<char>>& out) const {
+    if (!distributed()) {
+        out.resize(1);
+        out[0] = mine;
+        return;
+    }
     const auto n = static_cast<std::size_t>(size_);
     int count = int_counts({mine.size()}, "gather")[0];
     std::vector<int> counts(n);
     check(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
     std::vector<int> disp(n, 0);
-    std::vector<char> buf;
     if (root()) {
         disp = displacements(counts, "gather");
-        buf.resize(static_cast<std::size_t>(disp.back()) + static_cast<std::size_t>(counts.back()));
+        staging_.resize(static_cast<std::size_t>(disp.back()) + static_cast<std::size_t>(counts.back()));
     }
-    check(MPI_Gatherv(mine.data(), count, MPI_CHAR, buf.data(), counts.data(), disp.data(), MPI_CHAR, 0, MPI_COMM_WORLD),
+    check(MPI_Gatherv(mine.data(), count, MPI_CHAR, staging_.data(), counts.data(), disp.data(), MPI_CHAR, 0, MPI_COMM_WORLD),
           "MPI_Gatherv");
-    std::vector<std::vector<char>> out;
-    if (!root()) return out;
+    if (!root()) {
+        out.clear();
+        return;
+    }
     out.resize(n);
-    for (std::size_t r = 0; r < n; ++r) out[r].assign(buf.begin() + disp[r], buf.begin() + disp[r] + counts[r]);
-    return out;
+    for (std::size_t r = 0; r < n; ++r) out[r].assign(staging_.begin() + disp[r], staging_.begin() + disp[r] + counts[r]);
 }
 
 std::string Comm::broadcast(const std::string& s, int from) const {

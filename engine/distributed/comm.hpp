@@ -38,18 +38,20 @@ public:
     // Sum of every rank's values in rank order, each rank's in its own order: bitwise the sum one
     // process gives over their concatenation (a chain: rank r adds its values to what r-1 passed).
     double ordered_sum(const std::vector<double>& v) const;
-    // send[r] goes to rank r; returns what every rank sent here, by rank.
-    std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& send) const;
+    // send[r] goes to rank r; recv[r] gets what rank r sent here. The buffers keep their
+    // capacity from call to call (a step's exchanges are alike), so pass the same ones again.
+    void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) const;
     // Every rank's buffer, by rank, on every rank.
     std::vector<std::vector<char>> all_gather(const std::vector<char>& mine) const;
-    // Every rank's buffer, by rank, on rank 0 (empty elsewhere).
-    std::vector<std::vector<char>> gather(const std::vector<char>& mine) const;
+    // Every rank's buffer, by rank, into out on rank 0 (out is left empty elsewhere).
+    void gather(const std::vector<char>& mine, std::vector<std::vector<char>>& out) const;
     std::string broadcast(const std::string& s, int from) const;
     void barrier() const;
 
 private:
     int rank_ = 0;
     int size_ = 1;
+    mutable std::vector<char> staging_;  // gather's receive buffer, kept between calls
 };
 
 }  // namespace rsph

@@ -9,13 +9,16 @@
 //    MIN), the same cell (the sum of h in the serial order, Comm::ordered_sum), the same keys;
 //    each rank then owns one range of keys, chosen by the measured cost (candidate-list lengths
 //    summed, integers), and the particles migrate to their owners.
-//  - Halos. Before the neighbour stage every rank receives a copy of each particle of another
-//    rank that lies within margin * support(max(h_b, h_max of the block)) of one of its blocks
-//    of consecutive particles. After the density stage it checks that this covered what the
-//    stage read (every candidate radius, and every particle whose own h grew past the margin):
-//    if not, the stage is undone and redone with a wider margin. Halo copies carry the full
-//    state and are refreshed after the density stage (h, rho, p, c and the ghosts' states) and
-//    after the gradients; the stages compute them too, but only the owner's values are kept.
+//  - Halos. After a sort every rank receives a copy of each particle of another rank within
+//    (margin + skin) * support(max(h_b, h_max of the block)) of one of its blocks of consecutive
+//    particles. At each later neighbour stage the copies take their owners' state and are kept
+//    while they hold every particle within margin * support of the blocks' current boxes (else
+//    new ones are chosen). After the density stage every rank checks that the copies covered what
+//    the stage read (every candidate radius, and every own particle whose h grew past the
+//    margin): if not, the stage is undone and redone with a wider margin. The copies carry the
+//    full state and are refreshed after the density stage, after each layer of ghost states that
+//    reads the one before, and after the gradients; the density stage and the integration skip
+//    them, the other stages compute them too, and only the owners' values are kept.
 //  - The time step is an exact MIN over the ranks; a halo copy's own dt is never smaller than
 //    its owner's (its signal speed is a maximum over fewer partners), so it cannot lower it.
 #include <algorithm>
@@ -143,7 +146,8 @@ public:
             pack_particles(send[r], p, idx, cost_);
             begin = end;
         }
-        const auto recv = comm_.exchange(send);
+        comm_.exchange(send, in_);
+        const auto& recv = in_;
         Particles<D> mine;
         cost_.clear();
         for (const auto& buf : recv) {
@@ -193,10 +197,11 @@ public:
                 }
             }
         }
-        std::vector<std::vector<char>> out(R);
+        auto& out = reset_out(R);
         for (std::size_t r = 0; r < R; ++r)
             if (r != me) pack_particles(out[r], p, send_[r], gkey_);
-        const auto in = comm_.exchange(out);
+        comm_.exchange(out, in_);
+        const auto& in = in_;
         std::vector<std::size_t> from(R + 1, n);
         for (std::size_t r = 0; r < R; ++r) {
             from[r] = p.size();
@@ -324,7 +329,7 @@ public:
     void refresh_values(std::vector<T>&... arrays) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto R = static_cast<std::size_t>(comm_.size()), me = static_cast<std::size_t>(comm_.rank());
-        std::vector<std::vector<char>> out(R);
+        auto& out = reset_out(R);
         for (std::size_t r = 0; r < R; ++r) {
             if (r == me) continue;
             (
@@ -333,7 +338,8 @@ public:
                 }(arrays),
                 ...);
         }
-        const auto in = comm_.exchange(out);
+        comm_.exchange(out, in_);
+        const auto& in = in_;
         for (std::size_t r = 0; r < R; ++r) {
             if (r == me) continue;
             std::size_t at = 0;
@@ -377,7 +383,8 @@ public:
             if (!halo_[i]) own.push_back(static_cast<std::uint32_t>(i));
         std::vector<char> buf;
         pack_particles(buf, p, own, gkey_);
-        const auto all = comm_.gather(buf);
+        std::vector<std::vector<char>> all;
+        comm_.gather(buf, all);
         Particles<D> g;
         if (!comm_.root()) return g;
         std::vector<std::uint64_t> keys;
@@ -413,12 +420,14 @@ public:
         for (std::size_t i = 0; i < p.size(); ++i)
             if (!halo_[i]) own.push_back(static_cast<std::uint32_t>(i));
         const std::vector<std::int32_t> rank(p.size(), comm_.rank());
-        std::vector<char> buf;
-        pack_particles(buf, p, own, gkey_, cost_, rank);
-        const auto got = comm_.gather(buf);
-        std::vector<std::vector<char>> out(R);
+        buf_.clear();
+        pack_particles(buf_, p, own, gkey_, cost_, rank);
+        comm_.gather(buf_, got_);
+        const auto& got = got_;
+        auto& out = reset_out(R);
         if (comm_.root()) {
-            Particles<D> g;
+            Particles<D>& g = gathered_;
+            g.resize(0);  // capacity kept from the last step
             std::vector<std::uint64_t> keys, costs;
             std::vector<std::int32_t> owners;
             for (const auto& b : got) {
@@ -454,8 +463,10 @@ public:
             stats_.exchange_seconds += seconds_since(t1);
         }
         const auto t2 = std::chrono::steady_clock::now();
-        const auto back = comm_.exchange(out);
-        Particles<D> q;
+        comm_.exchange(out, in_);
+        const auto& back = in_;
+        Particles<D>& q = returned_;
+        q.resize(0);
         std::vector<std::uint64_t> keys, costs;
         std::size_t at = 0;
         unpack_particles(back[0], at, q, keys, costs);
@@ -477,7 +488,7 @@ public:
             halo_.resize(p.size(), 0);
         } else {
             q.generation = p.generation + 1;
-            p = std::move(q);
+            p = q;
             gkey_ = std::move(keys);
             cost_ = std::move(costs);
             halo_.assign(p.size(), 0);
@@ -536,6 +547,14 @@ private:
             blocks_[r].resize(all[r].size() / sizeof(Block));
             if (!blocks_[r].empty()) std::memcpy(static_cast<void*>(blocks_[r].data()), all[r].data(), all[r].size());
         }
+    }
+
+    // The per-rank send buffers, emptied, their capacity kept: a step's exchanges are alike, and
+    // fresh buffers of megabytes would be fresh pages (mmap) to fault in every time.
+    std::vector<std::vector<char>>& reset_out(std::size_t ranks) {
+        out_.resize(ranks);
+        for (auto& b : out_) b.clear();
+        return out_;
     }
 
     static double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -614,12 +633,12 @@ public:
     // Halo copies take their owners' full state.
     void refresh(Particles<D>& p) {
         const auto R = static_cast<std::size_t>(comm_.size()), me = static_cast<std::size_t>(comm_.rank());
-        std::vector<std::vector<char>> out(R);
+        auto& out = reset_out(R);
         for (std::size_t r = 0; r < R; ++r)
             if (r != me) pack_particles(out[r], p, send_[r]);
-        const auto in = comm_.exchange(out);
+        comm_.exchange(out, in_);
         for (std::size_t r = 0; r < R; ++r)
-            if (r != me) unpack_into(in[r], p, recv_[r]);
+            if (r != me) unpack_into(in_[r], p, recv_[r]);
     }
 
 private:
@@ -638,7 +657,10 @@ private:
     std::vector<int> member_block_;                 // own particle -> own block
     std::vector<std::uint32_t> own_idx_;            // local indices of the own particles, ascending
     Particles<D> saved_;
+    Particles<D> gathered_, returned_;  // apply_globally's, kept between steps
     DomainStats stats_;
+    std::vector<std::vector<char>> out_, in_, got_;  // exchange buffers, kept between calls
+    std::vector<char> buf_;
 };
 
 }  // namespace rsph
