@@ -48,7 +48,7 @@ std::vector<const rsph::io::Schema*> all_schemas() {
 
 fs::path default_out(const fs::path& case_file) { return fs::path("out") / case_file.stem(); }
 
-const char* const threads_help = "worker threads (default 0: all cores; more than the hardware runs at once are cut to that)";
+const char* const threads_help = "worker threads (default 0: all cores, under mpirun each rank its share of the node; more than the hardware runs at once are cut to that)";
 
 // A count from the command line: a whole number, in scientific notation too (--n 4e7, --steps 1e2),
 // within [lo, hi] (hi infinite: no upper bound). CLI11 reads integer options with strtoll, which
@@ -77,15 +77,16 @@ double positive_option(const std::string& option, const std::string& text) {
 // --threads: 0 is every core the process may use; more than that is cut to it, with a note
 // (oversubscribing only slows the run, and 100000 threads' stacks would exhaust the memory).
 int threads_for(double requested) {
-    int hardware = tbb::info::default_concurrency();
-    // Ranks that share this node and were not bound to cores (mpirun --bind-to none) share its
-    // cores; a rank bound to k cores sees k.
-    if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE"); local && rsph::Comm::world().distributed()) {
-        const int ranks_here = std::max(1, std::atoi(local));
+    const int hardware = tbb::info::default_concurrency();
+    if (requested == 0.0) {
+        // The default under mpirun: ranks that share this node unbound (mpirun --bind-to none)
+        // share its cores; a rank bound to k cores sees k.
+        const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
         const long online = sysconf(_SC_NPROCESSORS_ONLN);
-        if (online > 0 && hardware >= online) hardware = std::max(1, hardware / ranks_here);
+        if (local && rsph::Comm::world().distributed() && online > 0 && hardware >= online)
+            return std::max(1, hardware / std::max(1, std::atoi(local)));
+        return hardware;
     }
-    if (requested == 0.0) return hardware;
     if (requested > hardware) {
         std::cerr << "rsph: note: --threads " << rsph::io::count_text(requested) << ": this machine runs " << hardware
                   << " threads at once; using " << hardware << "\n";

@@ -28,7 +28,7 @@ void check(int rc, const char* what) {
     if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
 }
 
-// Large exchanges in chunks of int counts: MPI counts are int.
+// MPI counts are int: a buffer over 2 GiB is refused with a message (not split).
 std::vector<int> int_counts(const std::vector<std::size_t>& n, const char* what) {
     std::vector<int> c(n.size());
     for (std::size_t i = 0; i < n.size(); ++i) {
@@ -102,11 +102,6 @@ double Comm::max(double v) const {
 void Comm::min(std::vector<double>& v) const {
     if (!distributed() || v.empty()) return;
     check(MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
-}
-
-void Comm::max(std::vector<double>& v) const {
-    if (!distributed() || v.empty()) return;
-    check(MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
 }
 
 std::uint64_t Comm::sum(std::uint64_t v) const {
@@ -228,10 +223,6 @@ std::string Comm::broadcast(const std::string& s, int from) const {
     std::string out = rank_ == from ? s : std::string(len, '\0');
     check(MPI_Bcast(out.data(), static_cast<int>(len), MPI_CHAR, from, MPI_COMM_WORLD), "MPI_Bcast");
     return out;
-}
-
-void Comm::barrier() const {
-    if (distributed()) MPI_Barrier(MPI_COMM_WORLD);
 }
 
 }  // namespace rsph

@@ -29,7 +29,6 @@ public:
     double min(double v) const;
     double max(double v) const;
     void min(std::vector<double>& v) const;  // element-wise, in place
-    void max(std::vector<double>& v) const;
     std::uint64_t sum(std::uint64_t v) const;
     void sum(std::vector<std::uint64_t>& v) const;
     bool any(bool v) const;
@@ -46,7 +45,6 @@ public:
     // Every rank's buffer, by rank, into out on rank 0 (out is left empty elsewhere).
     void gather(const std::vector<char>& mine, std::vector<std::vector<char>>& out) const;
     std::string broadcast(const std::string& s, int from) const;
-    void barrier() const;
 
 private:
     int rank_ = 0;
