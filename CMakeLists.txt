@@ -35,7 +35,22 @@ endif()
 find_package(TBB REQUIRED COMPONENTS tbb)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
+# Parallel HDF5 (Debian's libhdf5-openmpi-dev): the ranks of a distributed run write each snapshot
+# together, and the same library serves a run without mpirun. A build folder configured against
+# the serial library before is pointed at the parallel one.
+set(HDF5_PREFER_PARALLEL TRUE)
+if(HDF5_C_COMPILER_EXECUTABLE MATCHES "h5cc$")
+  get_cmake_property(cached CACHE_VARIABLES)
+  foreach(v IN LISTS cached)
+    if(v MATCHES "^HDF5_")
+      unset(${v} CACHE)
+    endif()
+  endforeach()
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "rsph needs the parallel HDF5 library (Debian: libhdf5-openmpi-dev); found ${HDF5_C_LIBRARIES}")
+endif()
 # Distributed runs (mpirun -n N rsph run ...); a run started without mpirun never calls MPI.
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)

@@ -13,6 +13,7 @@ add_library(rsph_engine STATIC
   io/build_id.cpp
   io/limits.cpp
   distributed/comm.cpp
+  distributed/snapshot_share.cpp
   cases/scheme_keys.cpp
   cases/shock_tube.cpp
   cases/shock_tube_case.cpp
@@ -42,7 +43,8 @@ target_include_directories(rsph_engine SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rsph_engine
   PUBLIC TBB::tbb Eigen3::Eigen nanoflann::nanoflann nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} MPI::MPI_C
   PRIVATE yaml-cpp rsph_warnings)
-target_compile_definitions(rsph_engine PUBLIC EIGEN_NO_DEBUG)
+# hdf5.h (the parallel build) includes mpi.h: its C interface only, not OpenMPI's deprecated C++ one.
+target_compile_definitions(rsph_engine PUBLIC EIGEN_NO_DEBUG OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 # No fused multiply-add contraction: the pair symmetry tests are bitwise, and results must not
 # change with -march. No errno from sqrt and no FP traps: neither changes a value, and without
 # them the compiler keeps a branch around every sqrt and every select of a computed value, which

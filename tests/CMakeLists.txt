@@ -150,8 +150,9 @@ endif()
 
 # Distributed runs (MPI): the decomposition's parts on 3 ranks, then whole runs on 2-4 ranks x
 # 1-2 threads, oversubscribed, bitwise against one rank (tests/mpi/check_rank_invariance.py):
-# the six tubes with every scheme, two periodic multi-D cases over several spatial sorts, and a
-# small free jet with outlet traffic, whose 4-rank checkpoint is continued on 2 ranks.
+# the six tubes with every scheme, two periodic multi-D cases and the bench's Sod-like box over
+# several spatial sorts, and a small free jet with outlet traffic, whose 4-rank checkpoint is
+# continued on 2 ranks. Every snapshot of a distributed run is written by its ranks together.
 set(RSPH_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 add_executable(rsph_mpi_tests mpi/test_domain.cpp)
 target_link_libraries(rsph_mpi_tests PRIVATE rsph_engine doctest::doctest rsph_warnings)
@@ -175,10 +176,15 @@ add_test(NAME mpi_kelvin_helmholtz COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BIN
 add_test(NAME mpi_sedov_gsph2 COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_sedov
          --case ${PROJECT_SOURCE_DIR}/cases/sedov.yaml --runs 2x1,4x1
          --set n=16 --set t_end=0.02 --set output.interval=0.01 --set scheme=gsph --set gsph.order=2)
+# The periodic Sod-like box of `rsph bench --jump`, 33 steps: two spatial sorts with migration.
+add_test(NAME mpi_bench_jump_rsph COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_bench_rsph
+         --bench "--n 4096 --steps 33 --jump --scheme rsph" --runs 2x1,3x2,4x1)
+add_test(NAME mpi_bench_jump_gsph2 COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_bench_gsph2
+         --bench "--n 4096 --steps 33 --jump --scheme gsph2" --runs 2x2,3x1,4x2)
 # 40 m box: the jet's head reaches the outlets, so gas leaves and ghosts enter and are deleted.
 add_test(NAME mpi_free_jet COMMAND ${RSPH_MPI_CHECK} ${CMAKE_CURRENT_BINARY_DIR}/mpi_free_jet
          --case ${PROJECT_SOURCE_DIR}/cases/free_jet_small.yaml --runs 2x1,4x1
          --set box.x=40 --set box.y=40 --set box.z=40 --set t_end=0.12 --set output.interval=0.04
          --restart-from 4x1 --restart-on 2 --t-split 0.04)
 set_tests_properties(mpi_domain mpi_tubes_rsph mpi_tubes_sph mpi_tubes_gsph mpi_tubes_gsph2 mpi_kelvin_helmholtz
-                     mpi_sedov_gsph2 mpi_free_jet PROPERTIES ENVIRONMENT "${RSPH_MPI_ENV}" LABELS mpi)
+                     mpi_sedov_gsph2 mpi_bench_jump_rsph mpi_bench_jump_gsph2 mpi_free_jet PROPERTIES ENVIRONMENT "${RSPH_MPI_ENV}" LABELS mpi)

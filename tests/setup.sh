@@ -5,7 +5,7 @@
 # pvpython; about 0.5 GB); without them the client_* tests are skipped.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libhdf5-dev doctest-dev
+packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libhdf5-openmpi-dev doctest-dev
           libyaml-cpp-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev libopenmpi-dev openmpi-bin
           python3-h5py python3-matplotlib python3-numpy python3-pil)
 if [[ "${RSPH_CLIENTS:-0}" == 1 ]]; then

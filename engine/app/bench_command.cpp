@@ -15,6 +15,7 @@
 #include "core/activity.hpp"
 #include "distributed/comm.hpp"
 #include "distributed/domain.hpp"
+#include "distributed/snapshot_share.hpp"
 #include "graph/step_graph.hpp"
 #include "io/limits.hpp"
 
@@ -81,6 +82,8 @@ int bench_dim(const BenchOptions& opt) {
         graph.run_step();
     }
     const double wall = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    // the state the steps reached, for comparing builds and rank counts (not timed)
+    if (!opt.snapshot.empty()) write_particle_snapshot(ctx, opt.snapshot, std::string(to_string(ctx.scheme.kind)), io::UnitSystem{});
     const double local = static_cast<double>(ctx.parts.size());  // with the halo copies, where distributed
     const double n = domain ? static_cast<double>(domain->global_count()) : local;
     const double neighbours = static_cast<double>(ctx.neighbour_stats.interactions) / local;
@@ -108,6 +111,7 @@ int bench_dim(const BenchOptions& opt) {
         j["halo_fraction"] = domain->halo_fraction_now();
         j["exchange_seconds_per_step"] = (d.exchange_seconds - before.exchange_seconds) / opt.steps;
         j["halo_exchanges"] = d.exchanges - before.exchanges;
+        j["sorts"] = d.sorts - before.sorts;
     }
     // Steps whose neighbour stage queried every particle (the others kept the lists, see
     // neighbours/candidates.hpp), and particles re-queried alone in the density stage.

@@ -12,6 +12,7 @@ struct BenchOptions {
     int threads = 0;
     bool density_jump = false;
     long pair_block = 0;           // particles per pair block (0: pair_block_size); results do not depend on it
+    std::string snapshot;          // where to write the final state (an rsph snapshot); empty: nowhere
 };
 
 // The whole step on a generated periodic box; prints one JSON line. Returns the exit code.

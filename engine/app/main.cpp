@@ -325,6 +325,7 @@ int rsph_main(int argc, char** argv) {
     bench->add_flag("--jump", bopt.density_jump, "Sod-like density jump at mid-x instead of uniform density");
     bench->add_option("--pair-block", pair_block_text,
                       "particles per block of the pair forces' pair-once evaluation (>= 1, default 2048; results do not depend on it)");
+    bench->add_option("--snapshot", bopt.snapshot, "also write the state after the steps into this file (an rsph snapshot)");
 
     bool markdown = false;
     auto* keys = app.add_subcommand("keys", "list every case-file key of every case with its default and allowed values");

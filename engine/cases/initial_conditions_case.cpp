@@ -123,7 +123,6 @@ struct InitialConditionsCase {
     void initialise(Context&) {}
     void save(nlohmann::json& meta) const { meta["start"] = start.to_json(); }
     void restore(const io::CheckpointHeader& h) { start = h.read("start", ConservedTotals::from_json); }
-    void on_output(Context&, io::RunOutput*) {}
     void finish(Context& ctx, const RunEnd&) {
         end = conserved_totals(ctx.parts);
         particles = ctx.parts.size();

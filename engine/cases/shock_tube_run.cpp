@@ -52,7 +52,6 @@ struct ShockTubeCase {
     void initialise(Context&) {}
     void save(nlohmann::json& meta) const { meta["start"] = res.start.to_json(); }
     void restore(const io::CheckpointHeader& h) { res.start = h.read("start", ConservedTotals::from_json); }
-    void on_output(Context&, io::RunOutput*) {}
     void finish(Context& ctx, const RunEnd& end) {
         res.steps = end.steps;
         res.time = end.time;

@@ -6,10 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
-// the C interface only (OpenMPI's mpi.h would pull in its deprecated C++ bindings)
-#define OMPI_SKIP_MPICXX 1
-#define MPICH_SKIP_MPICXX 1
-#include <mpi.h>
+#include <mpi.h>  // its C interface only (engine/CMakeLists.txt)
 
 namespace rsph {
 

@@ -3,7 +3,7 @@
 // reductions (MIN/MAX, integer sums, OR), a sum in the serial order, personalised all-to-all
 // exchanges of byte buffers and a gather to rank 0. MPI is initialised only when the process was
 // started by mpirun (its environment says so); a plain `rsph run` never touches MPI and is one
-// rank. Only this file's .cpp includes mpi.h.
+// rank. This file's .cpp is the only user of MPI besides parallel HDF5 (snapshot_share.cpp).
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -12,7 +12,9 @@
 //   void initialise(Context&);                 a fresh run only, after set_up
 //   void save(nlohmann::json& header);         its own counters, into each checkpoint
 //   void restore(const io::CheckpointHeader&); and back (may be called twice, see restart.hpp)
-//   void on_output(Context&, io::RunOutput*);  at each output time, after the snapshot
+//   void on_output(Context&, io::RunOutput*);  optional: at each output time, after the snapshot,
+//                                              with every particle (in a distributed run, rank 0
+//                                              with them all, gathered; the others with none)
 //   void finish(Context&, const RunEnd&);      after the loop, failed or not
 //   void write_final(const std::filesystem::path& dir);  files of a successful run
 //   void summarise(nlohmann::json& summary, const RunEnd&) const;  its fields of summary.json
@@ -31,10 +33,10 @@
 #include "cases/scheme_keys.hpp"
 #include "distributed/comm.hpp"
 #include "distributed/domain.hpp"
+#include "distributed/snapshot_share.hpp"
 #include "driver/restart.hpp"
 #include "driver/run_loop.hpp"
 #include "io/checkpoint.hpp"
-#include "io/particle_snapshot.hpp"
 #include "io/run_options.hpp"
 #include "io/run_output.hpp"
 
@@ -96,7 +98,7 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
         c.initialise(ctx);
     }
     // A distributed run: every rank laid out (or read) the same particles and keeps its share;
-    // rank 0 writes every file, from the particles gathered in the global order.
+    // the ranks write each snapshot together (snapshot_share.hpp), rank 0 every other file.
     const Comm& comm = Comm::world();
     std::optional<Domain<Context::dimension>> domain;
     if (comm.distributed()) {
@@ -128,16 +130,16 @@ RunEnd drive_case(Case& c, typename Case::Context& ctx, const io::Params& params
         f(cx);
         std::swap(cx.parts, all);
     };
-    auto write_output = [&](Context& cx) {
-        if (out) {
-            io::SnapshotData s = io::to_snapshot(cx.parts, cx.time, cx.box, scheme_name);
-            s.units = c.units();
-            out->write_snapshot(s);
-        }
-        c.on_output(cx, out ? &*out : nullptr);
+    auto write_snapshot = [&](Context& cx) {
+        if (!opt.out) return;
+        const std::string name = comm.broadcast(out ? out->next_snapshot_name() : std::string(), 0);
+        const io::XdmfEntry entry = write_particle_snapshot(cx, *opt.out / name, scheme_name, c.units());
+        if (out) out->add_snapshot(entry);
     };
     auto on_output = [&](Context& context) {
-        with_all_particles(context, [&](Context& cx) { write_output(cx); });
+        write_snapshot(context);
+        if constexpr (requires { c.on_output(context, &*out); })
+            with_all_particles(context, [&](Context& cx) { c.on_output(cx, out ? &*out : nullptr); });
     };
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };

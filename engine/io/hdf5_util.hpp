@@ -88,6 +88,7 @@ public:
         if (id_ < 0) fail_h5(what, name);
     }
     Handle(const Handle&) = delete;
+    Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, H5I_INVALID_HID)), closer_(o.closer_) {}
     Handle& operator=(const Handle&) = delete;
     ~Handle() {
         if (id_ >= 0) closer_(id_);

@@ -1,5 +1,7 @@
 #pragma once
-// SoA particles -> SnapshotData (fluid particles only, vectors padded to 3 components).
+// SoA particles -> SnapshotData (fluid particles only, vectors padded to 3 components; a
+// distributed run's halo copies, where `skip[i]` is non-zero, left out).
+#include <cstdint>
 #include <string>
 
 #include "core/box.hpp"
@@ -9,7 +11,8 @@
 namespace rsph::io {
 
 template <int D>
-SnapshotData to_snapshot(const Particles<D>& p, double time, const Box<D>& box, const std::string& scheme) {
+SnapshotData to_snapshot(const Particles<D>& p, double time, const Box<D>& box, const std::string& scheme,
+                         const std::uint8_t* skip = nullptr) {
     SnapshotData s;
     s.time = time;
     s.dimension = D;
@@ -20,7 +23,7 @@ SnapshotData to_snapshot(const Particles<D>& p, double time, const Box<D>& box, 
         s.periodic[k] = box.periodic[k] ? 1 : 0;
     }
     for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.kind[i] != ParticleKind::fluid) continue;
+        if (p.kind[i] != ParticleKind::fluid || (skip && skip[i])) continue;
         for (int k = 0; k < 3; ++k) {
             s.coordinates.push_back(k < D ? p.x[i][k] : 0.0);
             s.velocities.push_back(k < D ? p.v[i][k] : 0.0);

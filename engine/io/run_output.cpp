@@ -29,13 +29,15 @@ void write_summary(const std::filesystem::path& file, const nlohmann::json& summ
 
 RunOutput::RunOutput(std::filesystem::path dir, FolderLock lock) : dir_(std::move(dir)), lock_(std::move(lock)) {}
 
-std::string RunOutput::write_snapshot(const SnapshotData& s) {
+std::string RunOutput::next_snapshot_name() const {
     char name[64];
     std::snprintf(name, sizeof name, "snapshot_%04zu.h5", entries_.size());
-    io::write_snapshot(dir_ / name, s);
-    entries_.push_back({name, s.time, s.size(), s.dimension, !s.origin.empty()});
-    write_xdmf(dir_ / "snapshots.xmf", entries_);
     return name;
+}
+
+void RunOutput::add_snapshot(XdmfEntry e) {
+    entries_.push_back(std::move(e));
+    write_xdmf(dir_ / "snapshots.xmf", entries_);
 }
 
 namespace {

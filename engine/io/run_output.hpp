@@ -11,7 +11,6 @@
 
 #include "io/atomic_file.hpp"
 #include "io/folder_lock.hpp"
-#include "io/snapshot.hpp"
 #include "io/xdmf.hpp"
 
 namespace rsph::io {
@@ -30,8 +29,10 @@ public:
     explicit RunOutput(std::filesystem::path dir, FolderLock lock = {});
 
     const std::filesystem::path& dir() const { return dir_; }
-    // Writes snapshot_NNNN.h5 and rewrites snapshots.xmf; returns the snapshot's file name.
-    std::string write_snapshot(const SnapshotData& s);
+    // The next snapshot's file name (snapshot_NNNN.h5), and recording it once it is in place
+    // (distributed/snapshot_share.hpp writes it), which rewrites snapshots.xmf.
+    std::string next_snapshot_name() const;
+    void add_snapshot(XdmfEntry e);
     const std::vector<XdmfEntry>& entries() const { return entries_; }
     // The snapshot series as a checkpoint keeps it, and back (a continued run appends to it).
     nlohmann::json entries_json() const {

@@ -3,7 +3,9 @@
 #include <hdf5.h>
 
 #include <cstdlib>
+#include <algorithm>
 #include <initializer_list>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -54,22 +56,64 @@ void write_attr(hid_t loc, const char* name, const std::string& value) {
     write_attr(loc, name, type.get(), type.get(), value.c_str());
 }
 
-// cols == 1 writes a 1-D dataset of `rows` elements, otherwise rows x cols.
-void write_dataset(hid_t group, const char* name, hid_t file_type, hid_t mem_type,
-                   const void* data, hsize_t rows, hsize_t cols = 1) {
-    Handle space = cols == 1 ? make_space({rows}) : make_space({rows, cols});
-    Handle set(H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                          H5P_DEFAULT),
-               H5Dclose, "cannot create dataset", name);
-    // Zero-size datasets need no write (and HDF5 rejects a null buffer).
-    if (rows * cols > 0)
-        check(H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
-              "cannot write dataset", name);
-    // Closing writes the data HDF5 still buffers: a failure here loses it.
-    set.close("cannot write dataset", name);
+// The rows this process writes (all of them on one process) and how it writes them.
+struct Rows {
+    hsize_t offset = 0, count = 0, total = 0;
+    hid_t transfer = H5P_DEFAULT;  // collective MPI-IO in a distributed run
+};
+
+// One phase of a write that every rank of a distributed run makes: a failure on any rank is
+// thrown on all of them, as the lowest failing rank states it (its system reason where a system
+// call failed, "No space left on device"), so that none goes on into a call the others never make.
+template <class F>
+void phase(const SnapshotShare& share, F&& f) {
+    std::optional<std::string> failure;
+    try {
+        f();
+    } catch (const H5Failure& e) {
+        failure = e.err != 0 ? system_reason(e.err) : e.what();
+    } catch (const std::exception& e) {
+        if (!share.agree) throw;
+        failure = e.what();
+    }
+    if (share.agree) failure = share.agree(failure);
+    if (failure) throw H5Failure(*failure);
 }
 
-void check_sizes(const SnapshotData& d) {
+// cols == 1 writes a 1-D dataset of `rows.total` elements, otherwise rows.total x cols; this
+// process writes rows [offset, offset + count) from `data`.
+void write_dataset(const SnapshotShare& share, hid_t group, const char* name, hid_t file_type, hid_t mem_type,
+                   const void* data, const Rows& rows, hsize_t cols = 1) {
+    std::optional<Handle> set, file_space;
+    phase(share, [&] {
+        file_space.emplace(cols == 1 ? make_space({rows.total}) : make_space({rows.total, cols}));
+        set.emplace(H5Dcreate2(group, name, file_type, file_space->get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    H5Dclose, "cannot create dataset", name);
+    });
+    phase(share, [&] {
+        // Zero-size datasets need no write (and HDF5 rejects a null buffer).
+        if (rows.total * cols == 0) return;
+        const hsize_t start[2] = {rows.offset, 0}, count[2] = {rows.count, cols};
+        const hsize_t mem_rows = std::max<hsize_t>(rows.count, 1);
+        Handle mem_space = cols == 1 ? make_space({mem_rows}) : make_space({mem_rows, cols});
+        if (rows.count > 0) {
+            check(H5Sselect_hyperslab(file_space->get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
+                  "cannot select rows of dataset", name);
+        } else {
+            // A rank with no rows still takes part in the collective write.
+            check(H5Sselect_none(file_space->get()), "cannot select rows of dataset", name);
+            check(H5Sselect_none(mem_space.get()), "cannot select rows of dataset", name);
+        }
+        static const std::uint64_t no_rows = 0;
+        check(H5Dwrite(set->get(), mem_type, mem_space.get(), file_space->get(), rows.transfer,
+                       rows.count > 0 ? data : &no_rows),
+              "cannot write dataset", name);
+    });
+    // Closing writes the data HDF5 still buffers: a failure here loses it.
+    phase(share, [&] { set->close("cannot write dataset", name); });
+}
+
+void check_sizes(const SnapshotData& d, bool origin) {
     const std::size_t n = d.size();
     auto require = [](std::size_t got, std::size_t want, const char* field) {
         if (got != want)
@@ -84,15 +128,14 @@ void check_sizes(const SnapshotData& d) {
     require(d.pressures.size(), n, "pressures");
     require(d.internal_energies.size(), n, "internal_energies");
     require(d.smoothing_lengths.size(), n, "smoothing_lengths");
-    if (!d.origin.empty()) require(d.origin.size(), n, "origin");
+    if (origin) require(d.origin.size(), n, "origin");
     if (d.dimension < 1 || d.dimension > 3) fail("dimension must be 1, 2 or 3");
 }
 
-void write_header(hid_t file, const SnapshotData& d) {
+void write_header(hid_t file, const SnapshotData& d, std::uint64_t n) {
     Handle header = make_group(file, "Header");
     const hid_t h = header.get();
     // GADGET-2 counts are 32-bit with the excess in a separate high word.
-    const auto n = static_cast<std::uint64_t>(d.size());
     const unsigned low = static_cast<unsigned>(n & 0xffffffffu);
     const unsigned high = static_cast<unsigned>(n >> 32);
     const unsigned this_file[6] = {low, 0, 0, 0, 0, 0};
@@ -131,68 +174,86 @@ void write_units(hid_t file, const UnitSystem& u) {
     write_attr(units.get(), "Unit temperature in cgs (U_T)", u.temperature_cgs);
 }
 
-void write_particles(hid_t file, const SnapshotData& d) {
-    Handle part = make_group(file, "PartType0");
-    const hid_t g = part.get();
-    const hsize_t n = d.size();
-    auto scalar = [&](const char* name, const std::vector<double>& v) {
-        write_dataset(g, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), n);
+void write_particles(const SnapshotShare& share, hid_t file, const SnapshotData& d, const Rows& rows) {
+    std::optional<Handle> part;
+    phase(share, [&] { part.emplace(make_group(file, "PartType0")); });
+    const hid_t g = part->get();
+    auto dataset = [&](const char* name, hid_t file_type, hid_t mem_type, const void* data, hsize_t cols = 1) {
+        write_dataset(share, g, name, file_type, mem_type, data, rows, cols);
     };
-    write_dataset(g, "Coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.coordinates.data(), n,
-                  3);
-    write_dataset(g, "Velocities", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.velocities.data(), n, 3);
+    auto scalar = [&](const char* name, const std::vector<double>& v) {
+        dataset(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data());
+    };
+    dataset("Coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.coordinates.data(), 3);
+    dataset("Velocities", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.velocities.data(), 3);
     scalar("Masses", d.masses);
     scalar("Densities", d.densities);
     scalar("Pressures", d.pressures);
     scalar("InternalEnergies", d.internal_energies);
     scalar("SmoothingLengths", d.smoothing_lengths);
-    write_dataset(g, "ParticleIDs", H5T_STD_U64LE, H5T_NATIVE_UINT64, d.ids.data(), n);
-    if (!d.origin.empty())
-        write_dataset(g, "Origin", H5T_STD_I32LE, H5T_NATIVE_INT32, d.origin.data(), n);
+    dataset("ParticleIDs", H5T_STD_U64LE, H5T_NATIVE_UINT64, d.ids.data());
+    if (share.origin) dataset("Origin", H5T_STD_I32LE, H5T_NATIVE_INT32, d.origin.data());
     // yt's SPH field map knows only the GADGET-2 singular names; without SmoothingLength it
     // would also recompute h itself. Hard links alias the same data at no cost in size.
-    for (auto [alias, target] : {std::pair{"Density", "Densities"},
-                                 std::pair{"SmoothingLength", "SmoothingLengths"},
-                                 std::pair{"InternalEnergy", "InternalEnergies"}})
-        check(H5Lcreate_hard(g, target, g, alias, H5P_DEFAULT, H5P_DEFAULT),
-              "cannot create link", alias);
+    phase(share, [&] {
+        for (auto [alias, target] : {std::pair{"Density", "Densities"},
+                                     std::pair{"SmoothingLength", "SmoothingLengths"},
+                                     std::pair{"InternalEnergy", "InternalEnergies"}})
+            check(H5Lcreate_hard(g, target, g, alias, H5P_DEFAULT, H5P_DEFAULT), "cannot create link", alias);
+    });
 }
 
 }  // namespace
 
 void write_snapshot(const std::filesystem::path& file, const SnapshotData& data) {
+    write_snapshot(file, data, SnapshotShare{0, data.size(), true, !data.origin.empty(), {}, {}});
+}
+
+void write_snapshot(const std::filesystem::path& file, const SnapshotData& mine, const SnapshotShare& share) {
     std::filesystem::path tmp = file;
     tmp += ".tmp";
     try {
-        check_sizes(data);
+        phase(share, [&] { check_sizes(mine, share.origin); });
         silence_hdf5_errors();
         {
             // The 1.10 file format: superblock, object headers and B-trees carry checksums that
             // libhdf5 verifies on every read, so a damaged metadata byte is refused before it is
             // decoded (the 1.8 default format has none). Every HDF5 >= 1.10 reads it.
-            Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create file access list");
-            check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110),
-                  "cannot set the file format version", tmp.string());
-            Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
-                     "cannot create file", tmp.string());
-            write_header(f.get(), data);
-            write_units(f.get(), data.units);
-            write_particles(f.get(), data);
+            std::optional<Handle> access, transfer, f;
+            Rows rows{share.offset, mine.size(), share.total, H5P_DEFAULT};
+            phase(share, [&] {
+                access.emplace(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create file access list");
+                check(H5Pset_libver_bounds(access->get(), H5F_LIBVER_V110, H5F_LIBVER_V110),
+                      "cannot set the file format version", tmp.string());
+                if (share.use_mpi_io) {
+                    transfer.emplace(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "cannot create transfer list");
+                    share.use_mpi_io(access->get(), transfer->get());
+                    rows.transfer = transfer->get();
+                }
+                f.emplace(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access->get()), H5Fclose,
+                          "cannot create file", tmp.string());
+            });
+            phase(share, [&] {
+                write_header(f->get(), mine, share.total);
+                write_units(f->get(), mine.units);
+            });
+            write_particles(share, f->get(), mine, rows);
             // Closing flushes; a failure here means the file is incomplete.
-            f.close("cannot close (flush) file");
+            phase(share, [&] { f->close("cannot close (flush) file"); });
         }
-        std::error_code ec;
-        std::filesystem::rename(tmp, file, ec);
-        if (ec) throw H5Failure("cannot rename " + tmp.string() + " onto it", ec.value());
+        phase(share, [&] {
+            if (!share.root) return;
+            std::error_code ec;
+            std::filesystem::rename(tmp, file, ec);
+            if (ec) throw H5Failure("cannot rename " + tmp.string() + " onto it", ec.value());
+        });
     } catch (const H5Failure& e) {
         std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        // A failed system call (a full disk) is stated as the system states it; anything else as
-        // the step that failed.
-        throw WriteError(file, e.err != 0 ? system_reason(e.err) : e.what());
+        if (share.root) std::filesystem::remove(tmp, ignored);
+        throw WriteError(file, e.what());
     } catch (...) {
         std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
+        if (share.root) std::filesystem::remove(tmp, ignored);
         throw;
     }
 }

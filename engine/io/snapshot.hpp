@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,25 @@ struct SnapshotData {
 // inconsistent array sizes or any HDF5/filesystem failure, with the system's reason where a
 // system call failed ("No space left on device"); the .tmp is removed on failure.
 void write_snapshot(const std::filesystem::path& file, const SnapshotData& data);
+
+// How the ranks of a distributed run write one snapshot together: each holds rows
+// [offset, offset + its size) of `total` in the global order and makes every call of the
+// write below; the file is the one a single process writes of all the rows.
+struct SnapshotShare {
+    std::uint64_t offset = 0;
+    std::uint64_t total = 0;
+    bool root = true;     // the rank that renames the finished file into place
+    bool origin = false;  // whether the file has /PartType0/Origin (the same on every rank)
+    // Puts a file-access and a transfer property list on MPI-IO, collective (distributed/).
+    std::function<void(std::int64_t fapl, std::int64_t dxpl)> use_mpi_io;
+    // Each phase of the write ends with it: given this rank's failure (or none), returns the
+    // lowest failing rank's on every rank, so that all of them stop at the same point and none
+    // is left waiting in a call the others never make.
+    std::function<std::optional<std::string>(const std::optional<std::string>&)> agree;
+};
+
+// write_snapshot of this rank's rows; every rank throws the same WriteError when any fails.
+void write_snapshot(const std::filesystem::path& file, const SnapshotData& mine, const SnapshotShare& share);
 
 // Reads a file written by write_snapshot (for tests and restarts). Throws std::runtime_error
 // naming the file if it cannot be opened or lacks a required group, attribute or dataset.

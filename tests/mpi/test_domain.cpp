@@ -1,14 +1,21 @@
 // The decomposition's parts on several ranks (ctest runs this under mpirun -n 3): the distributed
 // sort is the serial spatial sort, the halo holds every partner (brute force over all particles),
-// and boundary rules run on the gathered particles give the serial IDs and order.
+// boundary rules run on the gathered particles give the serial IDs and order, and a snapshot the
+// ranks write together is the one a single process writes.
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <random>
 
 #include "core/spatial_sort.hpp"
 #include "distributed/comm.hpp"
 #include "distributed/domain.hpp"
+#include "distributed/snapshot_share.hpp"
+#include "io/atomic_file.hpp"
+#include "io/snapshot.hpp"
 #include "kernels/gaussian.hpp"
 
 using namespace rsph;
@@ -129,6 +136,82 @@ TEST_CASE("boundary rules on the gathered particles give the serial IDs and orde
     rules(serial, serial_next);
     const Particles<3> again = dom.gather(p);
     if (comm.root()) CHECK(again.id == serial.id);
+}
+
+namespace {
+
+// Rows [first, first + n) of a snapshot of distinct values, with the origin array.
+io::SnapshotData snapshot_rows(std::size_t first, std::size_t n) {
+    io::SnapshotData s;
+    s.time = 0.25;
+    s.dimension = 3;
+    s.box_size = {1, 2, 3};
+    s.periodic = {1, 0, 1};
+    s.scheme = "rsph";
+    for (std::size_t i = first; i < first + n; ++i) {
+        const double x = static_cast<double>(i);
+        for (int k = 0; k < 3; ++k) {
+            s.coordinates.push_back(x + 0.1 * k);
+            s.velocities.push_back(-x - 0.1 * k);
+        }
+        s.masses.push_back(1 + x);
+        s.densities.push_back(2 + x);
+        s.pressures.push_back(3 + x);
+        s.internal_energies.push_back(4 + x);
+        s.smoothing_lengths.push_back(5 + x);
+        s.ids.push_back(100 + i);
+        s.origin.push_back(static_cast<std::int32_t>(i % 3));
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("a snapshot the ranks write together is the one a single process writes") {
+    const Comm& comm = Comm::world();
+    namespace fs = std::filesystem;
+    const fs::path dir = comm.broadcast(comm.root() ? fs::temp_directory_path() / ("rsph_mpi_" + std::to_string(::getpid())) : fs::path(), 0).c_str();
+    if (comm.root()) fs::create_directories(dir);
+    // rank r holds 5r rows after the lower ranks' (rank 0 none: a rank without rows takes part too)
+    const std::size_t mine = 5 * static_cast<std::size_t>(comm.rank());
+    const std::size_t first = comm.exclusive_sum(mine);
+    const std::size_t total = comm.sum(mine);
+    const io::SnapshotData rows = snapshot_rows(first, mine);
+    const io::SnapshotShare share = snapshot_share(comm, rows);
+    CHECK(share.offset == first);
+    CHECK(share.total == total);
+    CHECK(share.origin);
+    io::write_snapshot(dir / "together.h5", rows, share);
+    comm.any(false);  // every rank has written before rank 0 reads
+    if (comm.root()) {
+        io::write_snapshot(dir / "alone.h5", snapshot_rows(0, total));
+        const io::SnapshotData a = io::read_snapshot(dir / "alone.h5");
+        const io::SnapshotData b = io::read_snapshot(dir / "together.h5");
+        CHECK(b.ids == a.ids);
+        CHECK(b.coordinates == a.coordinates);
+        CHECK(b.velocities == a.velocities);
+        CHECK(b.masses == a.masses);
+        CHECK(b.densities == a.densities);
+        CHECK(b.pressures == a.pressures);
+        CHECK(b.internal_energies == a.internal_energies);
+        CHECK(b.smoothing_lengths == a.smoothing_lengths);
+        CHECK(b.origin == a.origin);
+        CHECK(b.time == a.time);
+        CHECK(b.box_size == a.box_size);
+        CHECK(b.periodic == a.periodic);
+        CHECK(b.scheme == a.scheme);
+    }
+    // a folder that does not exist: every rank fails alike, none waits, nothing is left
+    std::string message;
+    try {
+        io::write_snapshot(dir / "missing" / "s.h5", rows, snapshot_share(comm, rows));
+    } catch (const io::WriteError& e) {
+        message = e.what();
+    }
+    CHECK(message.find("missing/s.h5") != std::string::npos);
+    CHECK(comm.broadcast(message, 0) == message);
+    comm.any(false);
+    if (comm.root()) fs::remove_all(dir);
 }
 
 int main(int argc, char** argv) {
