@@ -84,7 +84,8 @@ int bench_dim(const BenchOptions& opt) {
     const double wall = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     // the state the steps reached, for comparing builds and rank counts (not timed)
     if (!opt.snapshot.empty()) write_particle_snapshot(ctx, opt.snapshot, std::string(to_string(ctx.scheme.kind)), io::UnitSystem{});
-    const double local = static_cast<double>(ctx.parts.size());  // with the halo copies, where distributed
+    // where distributed: this rank's own particles (the interactions are theirs), and all ranks'
+    const double local = static_cast<double>(domain ? domain->own_count() : ctx.parts.size());
     const double n = domain ? static_cast<double>(domain->global_count()) : local;
     const double neighbours = static_cast<double>(ctx.neighbour_stats.interactions) / local;
     const double ups = n * opt.steps / wall;

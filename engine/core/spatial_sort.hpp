@@ -55,6 +55,25 @@ std::uint64_t morton_key(const Vec<D>& x, const Vec<D>& lo, double cell) {
     return key;
 }
 
+// One particle's place in the order: its key, its id (the tie-break) and its index before.
+struct MortonEntry {
+    std::uint64_t key, id;
+    std::uint32_t index;
+};
+
+// The particles in (Morton key of the cell of size `cell` above the corner `lo`, id) order.
+template <int D>
+std::vector<MortonEntry> morton_order(const Particles<D>& p, const Vec<D>& lo, double cell) {
+    std::vector<MortonEntry> order(p.size());
+    parallel_for(p.size(), [&](std::size_t i) {
+        order[i] = {morton_key<D>(p.x[i], lo, cell), p.id[i], static_cast<std::uint32_t>(i)};
+    });
+    tbb::parallel_sort(order.begin(), order.end(), [](const MortonEntry& a, const MortonEntry& b) {
+        return a.key != b.key ? a.key < b.key : a.id < b.id;
+    });
+    return order;
+}
+
 // Reorder every array of `p` into Morton order of cells of size `cell`.
 template <int D>
 void spatial_sort(Particles<D>& p, double cell) {
@@ -62,17 +81,7 @@ void spatial_sort(Particles<D>& p, double cell) {
     if (n < 2) return;
     Vec<D> lo = p.x[0];
     for (std::size_t i = 1; i < n; ++i) lo = lo.cwiseMin(p.x[i]);
-    struct Entry {
-        std::uint64_t key, id;
-        std::uint32_t index;
-    };
-    std::vector<Entry> order(n);
-    parallel_for(n, [&](std::size_t i) {
-        order[i] = {morton_key<D>(p.x[i], lo, cell), p.id[i], static_cast<std::uint32_t>(i)};
-    });
-    tbb::parallel_sort(order.begin(), order.end(), [](const Entry& a, const Entry& b) {
-        return a.key != b.key ? a.key < b.key : a.id < b.id;
-    });
+    const std::vector<MortonEntry> order = morton_order(p, lo, cell);
     p.for_each_array([&](auto& arr) {
         using A = std::remove_reference_t<decltype(arr)>;
         A sorted(n);

@@ -88,11 +88,8 @@ public:
         const auto copies = static_cast<double>(std::count(halo_.begin(), halo_.end(), 1));
         return copies / std::max(1.0, static_cast<double>(halo_.size()) - copies);
     }
-    std::size_t global_count() const {
-        std::uint64_t own = 0;
-        for (auto h : halo_) own += h == 0;
-        return comm_.sum(own);
-    }
+    std::size_t own_count() const { return static_cast<std::size_t>(std::count(halo_.begin(), halo_.end(), 0)); }
+    std::size_t global_count() const { return comm_.sum(own_count()); }
 
     // The sum of every particle's h in the global order, and their count: what the serial sort's
     // cell is computed from (graph/step_stages.hpp). Called without halo copies, when the owned
@@ -174,29 +171,10 @@ public:
         const double select = margin_ + skin;  // the skin lets the copies serve several steps (keep_halo)
         make_blocks(p, support, select);
         send_.assign(R, {});
-        std::vector<const Block*> near;
-        for (const Block& B : own_blocks_) {
-            for (std::size_t r = 0; r < R; ++r) {
-                if (r == me) continue;
-                near.clear();
-                for (const Block& b : blocks_[r]) {
-                    const double reach = std::max(B.reach, b.reach);
-                    if (box_gap2(B, b) < reach * reach) near.push_back(&b);
-                }
-                if (near.empty()) continue;
-                for (std::size_t k = B.first; k < B.last; ++k) {
-                    const std::size_t i = own_idx_[k];
-                    const double own = select * support(p.h[i]);
-                    for (const Block* b : near) {
-                        const double reach = std::max(own, b->reach);
-                        if (point_gap2(p.x[i], *b) < reach * reach) {
-                            send_[r].push_back(static_cast<std::uint32_t>(i));
-                            break;
-                        }
-                    }
-                }
-            }
-        }
+        for_each_within_reach(p, support, select, [&](std::size_t r, std::size_t i) {
+            send_[r].push_back(static_cast<std::uint32_t>(i));
+            return false;
+        });
         auto& out = reset_out(R);
         for (std::size_t r = 0; r < R; ++r)
             if (r != me) pack_particles(out[r], p, send_[r], gkey_);
@@ -241,7 +219,7 @@ public:
     bool keep_halo(Particles<D>& p, NeighbourCandidates& cand, Support&& support) {
         if (!halo_valid_) return false;
         const auto t0 = std::chrono::steady_clock::now();
-        const auto R = static_cast<std::size_t>(comm_.size()), me = static_cast<std::size_t>(comm_.rank());
+        const auto R = static_cast<std::size_t>(comm_.size());
         std::vector<Vec<D>> before;
         for (std::size_t r = 0; r < R; ++r)
             for (const std::uint32_t i : recv_[r]) before.push_back(p.x[i]);
@@ -253,29 +231,10 @@ public:
         }
         make_blocks(p, support, margin_);
         bool missing = false;
-        std::vector<const Block*> near;
-        for (const Block& B : own_blocks_) {
-            for (std::size_t r = 0; r < R && !missing; ++r) {
-                if (r == me) continue;
-                near.clear();
-                for (const Block& b : blocks_[r]) {
-                    const double reach = std::max(B.reach, b.reach);
-                    if (box_gap2(B, b) < reach * reach) near.push_back(&b);
-                }
-                for (std::size_t k = B.first; k < B.last && !missing && !near.empty(); ++k) {
-                    const std::size_t i = own_idx_[k];
-                    const double own = margin_ * support(p.h[i]);
-                    for (const Block* b : near) {
-                        const double reach = std::max(own, b->reach);
-                        if (point_gap2(p.x[i], *b) < reach * reach) {
-                            missing = !std::binary_search(send_[r].begin(), send_[r].end(), static_cast<std::uint32_t>(i));
-                            break;
-                        }
-                    }
-                }
-            }
-            if (missing) break;
-        }
+        for_each_within_reach(p, support, margin_, [&](std::size_t r, std::size_t i) {
+            missing = !std::binary_search(send_[r].begin(), send_[r].end(), static_cast<std::uint32_t>(i));
+            return missing;
+        });
         missing = comm_.any(missing);
         stats_.exchange_seconds += seconds_since(t0);
         if (!missing) ++stats_.kept;
@@ -392,14 +351,10 @@ public:
             std::size_t at = 0;
             unpack_particles(b, at, g, keys);
         }
-        std::vector<std::uint32_t> order(g.size());
-        std::iota(order.begin(), order.end(), 0u);
-        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
-        g.for_each_array([&](auto& arr) {
-            std::remove_reference_t<decltype(arr)> s(arr.size());
-            for (std::size_t j = 0; j < order.size(); ++j) s[j] = arr[order[j]];
-            arr.swap(s);
-        });
+        // The ranks hold consecutive ranges in rank order, each in the global order, so the
+        // concatenation is the global order; the keys say so, or the decomposition is broken.
+        if (!std::is_sorted(keys.begin(), keys.end()))
+            throw std::logic_error("distributed run: the ranks' particles are not in the global order");
         return g;
     }
 
@@ -513,6 +468,37 @@ private:
 
     // This rank's blocks of consecutive own particles (own_idx_[first, last)), reach = margin *
     // support of the block's largest h.
+    // visit(r, i) for each own particle i within reach of rank r's blocks (made by make_blocks with
+    // this scale): a gap below the larger of scale x support(h_i) and the block's reach. Blocks
+    // far from an own block are passed over whole. Stops where visit returns true.
+    template <class Support, class Visit>
+    void for_each_within_reach(const Particles<D>& p, Support&& support, double scale, Visit&& visit) const {
+        const auto R = static_cast<std::size_t>(comm_.size()), me = static_cast<std::size_t>(comm_.rank());
+        std::vector<const Block*> near;
+        for (const Block& B : own_blocks_) {
+            for (std::size_t r = 0; r < R; ++r) {
+                if (r == me) continue;
+                near.clear();
+                for (const Block& b : blocks_[r]) {
+                    const double reach = std::max(B.reach, b.reach);
+                    if (box_gap2(B, b) < reach * reach) near.push_back(&b);
+                }
+                if (near.empty()) continue;
+                for (std::size_t k = B.first; k < B.last; ++k) {
+                    const std::size_t i = own_idx_[k];
+                    const double own = scale * support(p.h[i]);
+                    for (const Block* b : near) {
+                        const double reach = std::max(own, b->reach);
+                        if (point_gap2(p.x[i], *b) < reach * reach) {
+                            if (visit(r, i)) return;
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     template <class Support>
     void make_own_blocks(const Particles<D>& p, Support&& support, double margin) {
         own_idx_.clear();
@@ -591,13 +577,7 @@ private:
     // Sort the own arrays (and the costs) by (Morton key, id), as spatial_sort does; the keys in that order.
     std::vector<std::uint64_t> order_by_key(Particles<D>& p, const Vec<D>& lo, double cell) {
         const std::size_t n = p.size();
-        struct Entry {
-            std::uint64_t key, id;
-            std::uint32_t index;
-        };
-        std::vector<Entry> e(n);
-        for (std::size_t i = 0; i < n; ++i) e[i] = {morton_key<D>(p.x[i], lo, cell), p.id[i], static_cast<std::uint32_t>(i)};
-        std::sort(e.begin(), e.end(), [](const Entry& a, const Entry& b) { return a.key != b.key ? a.key < b.key : a.id < b.id; });
+        const std::vector<MortonEntry> e = morton_order(p, lo, cell);
         std::vector<std::uint32_t> order(n);
         std::vector<std::uint64_t> keys(n);
         for (std::size_t j = 0; j < n; ++j) order[j] = e[j].index, keys[j] = e[j].key;

@@ -101,7 +101,8 @@ void StepContext<D, Kernel>::stage_pairs() {
     timed(Stage::pairs, [&] {
         pack_partner_states<D, Kernel>(parts, scheme, pair_work.partners);
         pair_work.current = true;
-        neighbour_stats = signal_speeds_and_extras<D, Kernel>(parts, pair_work.partners.data(), box, candidates, vsig);
+        neighbour_stats = signal_speeds_and_extras<D, Kernel>(parts, pair_work.partners.data(), box, candidates, vsig,
+                                                              domain ? domain->halo_mask() : nullptr);
     });
 }
 
@@ -123,7 +124,8 @@ template <int D, class Kernel>
 void StepContext<D, Kernel>::stage_pair_forces() {
     if (domain) dt = domain->min(dt);  // here, not in the timestep stage: the gradients' exchange may run beside it
     timed(Stage::pair_forces, [&] { pair_forces<D, Kernel>(parts, box, candidates, scheme, dt, sample_epsilon(), body_acceleration, pair_work,
-                                                              uses_gradients() ? &gradients : nullptr, pair_block); });
+                                                              uses_gradients() ? &gradients : nullptr, pair_block,
+                                                              domain ? domain->halo_mask() : nullptr); });
 }
 
 template <int D, class Kernel>

@@ -69,14 +69,18 @@ struct PairBlockScratch {
 
 // The pair-force stage: the per-particle inputs once, then run_block() for each block of
 // consecutive particles, in any order or concurrently (a block writes only its own particles).
+// Particles with skip[i] set (a distributed run's halo copies, whose forces lack partners and
+// which their owners compute) get none: their pairs with the others are evaluated from the
+// others' side, so every other particle's sum is unchanged.
 template <int D, class Kernel>
 class PairForces {
 public:
     using Scratch = detail::PairBlockScratch<D>;
 
     PairForces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
-               double dt, double eps, const Vec<D>& body, PairForceWork<D>& work, const PrimitiveGradients<D>* grad)
-        : parts_(parts), box_(box), nb_(nb), cfg_(cfg), dt_(dt), eps_(eps), body_(body), grad_(grad) {
+               double dt, double eps, const Vec<D>& body, PairForceWork<D>& work, const PrimitiveGradients<D>* grad,
+               const std::uint8_t* skip = nullptr)
+        : parts_(parts), box_(box), nb_(nb), cfg_(cfg), dt_(dt), eps_(eps), body_(body), grad_(grad), skip_(skip) {
         waves_ = pair_states_are_particle_states(cfg);
         if (!work.current) pack_partner_states<D, Kernel>(parts, cfg, work.partners);
         work.current = false;  // the states change with this step
@@ -95,6 +99,8 @@ public:
         const double dt = dt_;
         const bool sph = cfg.kind == SchemeKind::sph;
         auto is_fluid = [&](std::size_t i) { return parts.kind[i] == ParticleKind::fluid; };
+        // computes its own pairs (so a lower one in the block leaves them in its inbox)
+        auto computed = [&](std::size_t i) { return is_fluid(i) && !(skip_ && skip_[i]); };
         // Inbox slots of j: at most one per entry of its list in [b0, j) (each pair is in both lists).
         const std::size_t nb_block = b1 - b0;
         w.read.resize(nb_block);
@@ -111,7 +117,7 @@ public:
 
         PairBatch& batch = w.batch;
         for (std::size_t i = b0; i < b1; ++i) {
-            if (!is_fluid(i)) {  // a ghost: its vhalf is its motion, set by its boundary layer (integrate.hpp)
+            if (!computed(i)) {  // a ghost: its vhalf is its motion, set by its boundary layer (integrate.hpp)
                 parts.a[i].setZero();
                 parts.dedt[i] = 0.0;
                 continue;
@@ -140,7 +146,7 @@ public:
                 const double sign = static_cast<double>(2 * static_cast<int>(right) - 1);
                 const Vec<D> dxc = sign * dx;  // x_right - x_left, as the pair function sees it
                 detail::PairEntry<D> e{j, sign, dxc / r, {}, detail::PairEntry<D>::from_inbox, false};
-                const bool in_block_partner = j >= b0 && j < b1 && is_fluid(j);
+                const bool in_block_partner = j >= b0 && j < b1 && computed(j);
                 if (in_block_partner && j < i) {
                     e.value = w.inbox[w.read[i - b0]++];  // computed by j, the lower one
                 } else {
@@ -220,6 +226,7 @@ private:
     double dt_, eps_;
     Vec<D> body_;
     const PrimitiveGradients<D>* grad_;
+    const std::uint8_t* skip_;
     bool waves_ = false;  // the per-particle wave inputs serve (pair_states_are_particle_states)
     const PartnerState<D>* ps_ = nullptr;
     double f_ = 0.0;
@@ -228,8 +235,9 @@ private:
 template <int D, class Kernel>
 void pair_forces(Particles<D>& parts, const Box<D>& box, const NeighbourCandidates& nb, const SchemeConfig& cfg,
                  double dt, double eps, const Vec<D>& body, PairForceWork<D>& work,
-                 const PrimitiveGradients<D>* grad = nullptr, std::size_t block = pair_block_size) {
-    const PairForces<D, Kernel> stage(parts, box, nb, cfg, dt, eps, body, work, grad);
+                 const PrimitiveGradients<D>* grad = nullptr, std::size_t block = pair_block_size,
+                 const std::uint8_t* skip = nullptr) {
+    const PairForces<D, Kernel> stage(parts, box, nb, cfg, dt, eps, body, work, grad, skip);
     parallel_for_blocks<typename PairForces<D, Kernel>::Scratch>(
         parts.size(), block, [&](std::size_t b0, std::size_t b1, auto& scratch) { stage.run_block(b0, b1, scratch); });
 }

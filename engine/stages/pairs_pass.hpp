@@ -37,6 +37,7 @@ namespace rsph {
 struct PairsPassScratch {
     std::vector<double> r2, vx, h, c, valid, vsig;
     std::vector<std::int64_t> flag;  // bit 0: partner; bit 1: partner that may be an extra
+    std::vector<std::uint32_t> kept;  // a skipped particle's candidates that are not skipped
     void resize(std::size_t n) {
         if (r2.size() >= n) return;
         for (auto* v : {&r2, &vx, &h, &c, &valid, &vsig}) v->resize(n);
@@ -73,16 +74,28 @@ template <class Kernel>
 
 // The pass for particles [begin, end): writes vsig[b] = max(vsig[b], max_a vsig_ab), appends the
 // extras (a, b) found and returns the number of partner entries visited (interactions_range()).
+// A particle with skip[b] set (a distributed run's halo copy: its signal speed bounds no time
+// step below its owner's, and its pairs with other copies are nobody's) visits only its
+// candidates without: the extras of those it may be missing from, and a signal speed over them.
+// Its partners are not counted.
 template <int D, class Kernel>
 std::size_t signal_speeds_and_extras_range(const Particles<D>& parts, const PartnerState<D>* ps, const Box<D>& box,
                                            const NeighbourCandidates& cand, std::size_t begin, std::size_t end,
                                            std::vector<double>& vsig,
                                            std::vector<std::pair<std::uint32_t, std::uint32_t>>& extras,
-                                           PairsPassScratch& w) {
+                                           PairsPassScratch& w, const std::uint8_t* skip = nullptr) {
     std::size_t count = 0;
     for (std::size_t b = begin; b < end; ++b) {
-        const auto& l = cand.list[b];
-        const std::size_t n = l.size();
+        const std::uint32_t* l = cand.list[b].data();
+        std::size_t n = cand.list[b].size();
+        const bool skipped = skip && skip[b];
+        if (skipped) {
+            w.kept.clear();
+            for (std::size_t q = 0; q < n; ++q)
+                if (!skip[l[q]]) w.kept.push_back(l[q]);
+            l = w.kept.data();
+            n = w.kept.size();
+        }
         w.resize(n);
         const PartnerState<D>& qb = ps[b];
         // (1) the columns; a candidate that is b itself, or a prescribed particle next to a
@@ -112,7 +125,7 @@ std::size_t signal_speeds_and_extras_range(const Particles<D>& parts, const Part
         vsig[b] = std::max(vsig[b], std::max(std::max(m0, m1), std::max(m2, m3)));
         std::int64_t any_extra = 0;
         for (q = 0; q < n; ++q) {
-            count += static_cast<std::size_t>(w.flag[q] & 1);
+            count += static_cast<std::size_t>(w.flag[q] & 1) * !skipped;
             any_extra |= w.flag[q];
         }
         if (!(any_extra & 2)) continue;
@@ -132,13 +145,14 @@ std::size_t signal_speeds_and_extras_range(const Particles<D>& parts, const Part
 // (find_interactions() with SignalSpeedVisitor on the records, bitwise).
 template <int D, class Kernel>
 NeighbourStats signal_speeds_and_extras(const Particles<D>& parts, const PartnerState<D>* ps, const Box<D>& box,
-                                        NeighbourCandidates& cand, std::vector<double>& vsig) {
+                                        NeighbourCandidates& cand, std::vector<double>& vsig,
+                                        const std::uint8_t* skip = nullptr) {
     reset_signal_speeds(parts, vsig);
     InteractionsFound found;
     tbb::enumerable_thread_specific<PairsPassScratch> scratch;
     parallel_for_chunks(parts.size(), [&](std::size_t begin, std::size_t end) {
         found.counted.local() += signal_speeds_and_extras_range<D, Kernel>(parts, ps, box, cand, begin, end, vsig,
-                                                                           found.extras.local(), scratch.local());
+                                                                           found.extras.local(), scratch.local(), skip);
     });
     // the extras are visited from the side that lacked them, as in find_interactions()
     const PackedPartners<D> src{ps};
