@@ -10,7 +10,7 @@ namespace rsph {
 
 io::SnapshotShare snapshot_share(const Comm& comm, const io::SnapshotData& mine) {
     const std::uint64_t rows = mine.size();
-    if (!comm.distributed()) return {0, rows, true, !mine.origin.empty(), {}, {}};
+    if (!comm.distributed()) return io::SnapshotShare::whole(mine);
     io::SnapshotShare share;
     share.offset = comm.exclusive_sum(rows);
     share.total = comm.sum(rows);

@@ -2,8 +2,8 @@
 
 #include <hdf5.h>
 
-#include <cstdlib>
 #include <algorithm>
+#include <cstdlib>
 #include <initializer_list>
 #include <optional>
 #include <stdexcept>
@@ -206,7 +206,7 @@ void write_particles(const SnapshotShare& share, hid_t file, const SnapshotData&
 }  // namespace
 
 void write_snapshot(const std::filesystem::path& file, const SnapshotData& data) {
-    write_snapshot(file, data, SnapshotShare{0, data.size(), true, !data.origin.empty(), {}, {}});
+    write_snapshot(file, data, SnapshotShare::whole(data));
 }
 
 void write_snapshot(const std::filesystem::path& file, const SnapshotData& mine, const SnapshotShare& share) {

@@ -65,6 +65,9 @@ struct SnapshotShare {
     // lowest failing rank's on every rank, so that all of them stop at the same point and none
     // is left waiting in a call the others never make.
     std::function<std::optional<std::string>(const std::optional<std::string>&)> agree;
+
+    // One process writing all of `d`'s rows.
+    static SnapshotShare whole(const SnapshotData& d) { return {0, d.size(), true, !d.origin.empty(), {}, {}}; }
 };
 
 // write_snapshot of this rank's rows; every rank throws the same WriteError when any fails.
